@@ -1,0 +1,24 @@
+# Quick start: `make run` (default case, writes runs/chandra-24C/) and `make test`.
+# Both create .venv and install dropwall into it on first use.
+VENV ?= .venv
+PY := $(VENV)/bin/python
+PYTHON ?= python3
+
+$(VENV)/.installed: pyproject.toml
+	$(PYTHON) -m venv $(VENV)
+	$(PY) -m pip install -q --upgrade pip
+	$(PY) -m pip install -q -e '.[test,plots]'
+	touch $@
+
+.PHONY: run test validate benchmark
+run: $(VENV)/.installed
+	$(VENV)/bin/dropwall run cases/chandra-24C.yaml --out runs/chandra-24C
+
+test: $(VENV)/.installed
+	$(PY) -m pytest -q
+
+validate: $(VENV)/.installed
+	$(PY) -m pytest -q -m slow
+
+benchmark: $(VENV)/.installed
+	$(PY) benchmarks/elliptical_drop_vs_pysph.py

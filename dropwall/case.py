@@ -1,0 +1,286 @@
+"""Case files: YAML in, a validated case with every value in SI out.
+
+A case has the sections ``drop``, ``wall``, ``ambient``, ``numerics`` and ``physics`` plus an optional
+``name``, ``description`` and ``extends`` (a base case, path relative to the file). :data:`SCHEMA`
+is the contract: every key, its kind, its default (``REQUIRED`` if none) and the range allowed.
+Errors name the key, the value and what is allowed.
+"""
+from dataclasses import dataclass
+from pathlib import Path
+
+import yaml
+
+from . import fluids
+from .materials import available_materials
+from .sph.kernels import KERNEL_IDS
+from .sph.eos import EOS_IDS
+from .units import UnitError, format_si, parse_quantity
+
+REQUIRED = object()
+
+
+class CaseError(ValueError):
+    """An invalid case: the message names the key, the value and what is allowed."""
+
+
+@dataclass(frozen=True)
+class Field:
+    """One case key. ``kind``: a dimension name from units.DIMENSIONS, 'int', 'float', 'bool', 'choice'
+    or 'off' (a physics term not available in this version: only ``false`` is accepted)."""
+
+    kind: str
+    default: object = REQUIRED
+    low: float = None           # inclusive lower bound (SI)
+    high: float = None          # inclusive upper bound (SI)
+    low_open: bool = False      # the lower bound itself is not allowed
+    choices: object = None      # callable returning the allowed names, for kind 'choice'
+    help: str = ""
+
+
+def _const(*names):
+    return lambda: list(names)
+
+
+UNAVAILABLE = "not available in this version of dropwall"
+
+SCHEMA = {
+    "drop": {
+        "fluid": Field("choice", choices=fluids.available_fluids, help="liquid of the drop"),
+        "diameter": Field("length", low=0.0, low_open=True, high=0.02, help="initial diameter D0"),
+        "velocity": Field("speed", low=0.0, low_open=True, high=200.0, help="impact speed U0 (towards the wall)"),
+        "temperature": Field("temperature", low=0.0, low_open=True, help="initial drop temperature"),
+    },
+    "wall": {
+        "material": Field("choice", "stainless-steel", choices=available_materials, help="wall material card"),
+        "temperature": Field("temperature", low=0.0, low_open=True, high=2000.0, help="wall temperature"),
+        "contact_angle": Field("angle", "90 deg", low=0.0, high=180.0, low_open=True,
+                               help="static contact angle (used by the wetting model)"),
+        "inclination": Field("angle", "0 deg", low=0.0, high=89.0,
+                             help="wall inclination from horizontal; the drop falls vertically"),
+    },
+    "ambient": {
+        "gas": Field("choice", "air", choices=fluids.available_gases, help="ambient gas card"),
+        "pressure": Field("pressure", "1 atm", low=0.0, low_open=True, high=20e6, help="ambient pressure"),
+        "temperature": Field("temperature", low=0.0, low_open=True, high=2500.0, help="ambient gas temperature"),
+    },
+    "numerics": {
+        "dimension": Field("int", 3, low=2, high=3, help="2 (planar) or 3"),
+        "particles_per_diameter": Field("int", 20, low=4, high=400, help="D0 / particle spacing"),
+        "kernel": Field("choice", "wendland_c2", choices=lambda: list(KERNEL_IDS), help="smoothing kernel"),
+        "smoothing_ratio": Field("float", 1.3, low=1.0, high=2.5, help="h / particle spacing"),
+        "eos": Field("choice", "tait", choices=lambda: list(EOS_IDS), help="equation of state"),
+        "sound_speed_factor": Field("float", 10.0, low=3.0, high=100.0,
+                                    help="numerical speed of sound / reference speed"),
+        "artificial_viscosity": Field("float", 0.02, low=0.0, high=1.0, help="Monaghan alpha"),
+        "density_diffusion": Field("float", 0.1, low=0.0, high=1.0, help="delta-SPH delta"),
+        "shifting": Field("float", 4.0, low=0.0, high=20.0, help="particle-shifting coefficient C (0 = off)"),
+        "cfl": Field("float", 0.25, low=0.01, high=0.5, low_open=True, help="acoustic CFL number"),
+        "domain_radius": Field("float", 3.0, low=1.0, high=20.0, help="wall half-width / D0"),
+        "end_time": Field("time", "4 ms", low=0.0, low_open=True, help="simulated time after contact"),
+        "output_interval": Field("time", "0.5 ms", low=0.0, low_open=True, help="snapshot and checkpoint interval"),
+        "sample_interval": Field("time", "0.02 ms", low=0.0, low_open=True, help="time-series interval"),
+        "threads": Field("int", 0, low=0, high=1024, help="numba threads (0 = all cores)"),
+    },
+    "physics": {
+        "gravity": Field("bool", True, help="gravity (9.80665 m/s^2, vertical in the laboratory)"),
+        "viscosity": Field("bool", True, help="laminar viscosity of the liquid"),
+        "surface_tension": Field("off", False, help="CSF surface tension"),
+        "heat_transfer": Field("off", False, help="conduction in liquid, gas and wall"),
+        "evaporation": Field("off", False, help="evaporation into vapour particles"),
+        "vapour_cushion": Field("off", False, help="Leidenfrost vapour-layer force"),
+        "combustion": Field("off", False, help="one-step combustion of the fuel vapour"),
+    },
+}
+TOP_LEVEL = {"name", "description", "extends"} | set(SCHEMA)
+
+
+class Section:
+    """Read-only attribute view of one resolved section."""
+
+    def __init__(self, values):
+        self.__dict__.update(values)
+
+    def as_dict(self):
+        return dict(self.__dict__)
+
+
+class Case:
+    """A validated case: ``case.drop.diameter`` (m), ``case.wall.temperature`` (K), ..."""
+
+    def __init__(self, name, description, values):
+        self.name = name
+        self.description = description
+        self.values = values
+        for section, vals in values.items():
+            setattr(self, section, Section(vals))
+
+    def resolved(self):
+        """The case as a plain mapping with every default filled and every quantity in SI."""
+        out = {"name": self.name, "description": self.description}
+        for section, fields in SCHEMA.items():
+            out[section] = {}
+            for key, f in fields.items():
+                val = self.values[section][key]
+                out[section][key] = format_si(val, f.kind) if f.kind in _DIMENSIONED else val
+        return out
+
+    def write_resolved(self, path):
+        Path(path).write_text(yaml.safe_dump(self.resolved(), sort_keys=False))
+
+
+_DIMENSIONED = {"length", "speed", "time", "temperature", "pressure", "angle"}
+
+
+# -- loading -----------------------------------------------------------------------------------------
+def load_case(path, overrides=()):
+    """Read ``path`` (following ``extends``), apply ``--set`` overrides ('a.b=value'), validate."""
+    path = Path(path)
+    raw = _read_with_bases(path, [])
+    for item in overrides:
+        _apply_override(raw, item)
+    return validate(raw, default_name=path.stem)
+
+
+def _read_yaml(path):
+    try:
+        data = yaml.safe_load(path.read_text())
+    except FileNotFoundError:
+        raise CaseError(f"case file not found: {path}") from None
+    except yaml.YAMLError as err:
+        raise CaseError(f"{path}: not valid YAML: {err}") from None
+    if data is None:
+        return {}
+    if not isinstance(data, dict):
+        raise CaseError(f"{path}: a case must be a mapping of sections, got {type(data).__name__}")
+    return data
+
+
+def _read_with_bases(path, chain):
+    path = path.resolve()
+    if path in chain:
+        raise CaseError("extends: circular chain " + " -> ".join(str(p) for p in chain + [path]))
+    data = _read_yaml(path)
+    base = data.pop("extends", None)
+    if base is None:
+        return data
+    if not isinstance(base, str):
+        raise CaseError(f"extends = {base!r}: must be the path of a base case file")
+    merged = _read_with_bases(path.parent / base, chain + [path])
+    _deep_merge(merged, data)
+    return merged
+
+
+def _deep_merge(into, new):
+    for key, val in new.items():
+        if isinstance(val, dict) and isinstance(into.get(key), dict):
+            _deep_merge(into[key], val)
+        else:
+            into[key] = val
+
+
+def _apply_override(raw, item):
+    if "=" not in item:
+        raise CaseError(f"--set {item!r}: expected KEY.PATH=VALUE, e.g. wall.temperature=180degC")
+    key, text = item.split("=", 1)
+    parts = key.strip().split(".")
+    if len(parts) == 1 and parts[0] in ("name", "description"):
+        raw[parts[0]] = text
+        return
+    if len(parts) != 2 or parts[0] not in SCHEMA or parts[1] not in SCHEMA[parts[0]]:
+        raise CaseError(f"--set {key!r}: unknown key; allowed: {', '.join(_all_keys())}")
+    value = yaml.safe_load(text) if text.strip() else text
+    raw.setdefault(parts[0], {})
+    if not isinstance(raw[parts[0]], dict):
+        raise CaseError(f"{parts[0]}: must be a mapping")
+    raw[parts[0]][parts[1]] = value
+
+
+def _all_keys():
+    return [f"{s}.{k}" for s, fields in SCHEMA.items() for k in fields]
+
+
+# -- validation --------------------------------------------------------------------------------------
+def validate(raw, default_name="case"):
+    """Check a raw mapping against :data:`SCHEMA` and the physics; return a :class:`Case`."""
+    unknown = set(raw) - TOP_LEVEL
+    if unknown:
+        raise CaseError(f"unknown top-level key(s) {sorted(unknown)}; allowed: {sorted(TOP_LEVEL)}")
+    values = {}
+    for section, fields in SCHEMA.items():
+        given = raw.get(section, {})
+        if not isinstance(given, dict):
+            raise CaseError(f"{section} = {given!r}: must be a mapping with keys {sorted(fields)}")
+        extra = set(given) - set(fields)
+        if extra:
+            raise CaseError(f"{section}: unknown key(s) {sorted(extra)}; allowed: {sorted(fields)}")
+        values[section] = {key: _check_field(f"{section}.{key}", f, given.get(key, f.default))
+                           for key, f in fields.items()}
+    name = raw.get("name", default_name)
+    _check_consistency(values)
+    return Case(str(name), str(raw.get("description", "")), values)
+
+
+def _check_field(key, f, value):
+    if value is REQUIRED:
+        raise CaseError(f"{key} is missing ({f.help}); it has no default")
+    if f.kind in _DIMENSIONED:
+        try:
+            si = parse_quantity(value, f.kind)
+        except UnitError as err:
+            raise CaseError(f"{key} = {value!r}: {err}") from None
+        _check_range(key, value, si, f, "deg" if f.kind == "angle" else format_si(1, f.kind).split()[1])
+        return si
+    if f.kind == "int":
+        if isinstance(value, bool) or not isinstance(value, int):
+            raise CaseError(f"{key} = {value!r}: must be an integer in [{f.low}, {f.high}]")
+        _check_range(key, value, value, f, "")
+        return value
+    if f.kind == "float":
+        if isinstance(value, bool) or not isinstance(value, (int, float)):
+            raise CaseError(f"{key} = {value!r}: must be a number in [{f.low}, {f.high}]")
+        _check_range(key, value, float(value), f, "")
+        return float(value)
+    if f.kind == "bool":
+        if not isinstance(value, bool):
+            raise CaseError(f"{key} = {value!r}: must be true or false")
+        return value
+    if f.kind == "off":
+        if value is not False:
+            raise CaseError(f"{key} = {value!r}: {f.help} is {UNAVAILABLE}; allowed: false")
+        return value
+    allowed = f.choices()
+    if value not in allowed:
+        raise CaseError(f"{key} = {value!r}: unknown; allowed: {', '.join(allowed)}")
+    return value
+
+
+def _check_range(key, given, si, f, unit):
+    low_bad = f.low is not None and (si < f.low or (f.low_open and si == f.low))
+    high_bad = f.high is not None and si > f.high
+    if low_bad or high_bad:
+        lo = "" if f.low is None else (f"> {f.low:g}" if f.low_open else f">= {f.low:g}")
+        hi = "" if f.high is None else f"<= {f.high:g}"
+        allowed = " and ".join(s for s in (lo, hi) if s)
+        shown = f"{given!r} ({si:g} {unit})" if unit else f"{given!r}"
+        raise CaseError(f"{key} = {shown}: must be {allowed} {unit}".rstrip())
+
+
+def _check_consistency(values):
+    drop, ambient, num = values["drop"], values["ambient"], values["numerics"]
+    fluid = fluids.load_fluid(drop["fluid"])
+    try:
+        fluid.check_liquid(drop["temperature"], ambient["pressure"])
+    except fluids.PropertyError as err:
+        raise CaseError(f"drop.temperature = {drop['temperature']:g} K at ambient.pressure = "
+                        f"{ambient['pressure']:g} Pa: {err}") from None
+    try:
+        fluids.load_gas(ambient["gas"]).state(ambient["temperature"], ambient["pressure"])
+    except fluids.PropertyError as err:
+        raise CaseError(f"ambient = {ambient['gas']} at {ambient['temperature']:g} K, "
+                        f"{ambient['pressure']:g} Pa: {err}") from None
+    if num["output_interval"] > num["end_time"]:
+        raise CaseError(f"numerics.output_interval = {num['output_interval']:g} s: must be <= numerics.end_time "
+                        f"= {num['end_time']:g} s")
+    if num["sample_interval"] > num["output_interval"]:
+        raise CaseError(f"numerics.sample_interval = {num['sample_interval']:g} s: must be <= "
+                        f"numerics.output_interval = {num['output_interval']:g} s")

@@ -1,0 +1,85 @@
+"""What a run is judged by: spread factor, extent, height, energy, droplets and the impact regime.
+
+Definitions (DESIGN.md Sec. 7), for positions in the wall frame (wall plane z = 0, last axis):
+
+* contact particles: liquid particles of the main body with their centre within ``CONTACT_LAYER`` (one)
+  particle spacings of the wall;
+* ``beta`` (contact spread factor) = D/D0 with D the wetted diameter: in 3-D twice the largest
+  wall-parallel distance of a contact particle from the contact patch's centroid, in 2-D the width of
+  the contact patch; plus one spacing (a particle stands for dx of liquid, centre to edge dx/2 each side);
+* ``beta_extent`` = the same for every particle of the main body (largest lateral extent);
+* droplets = connected components of liquid particles linked within ``LINK_LENGTH`` spacings
+  (friends-of-friends); the main body is the largest.
+"""
+import numpy as np
+from scipy.sparse import coo_matrix
+from scipy.sparse.csgraph import connected_components
+from scipy.spatial import cKDTree
+
+CONTACT_LAYER = 1.0
+LINK_LENGTH = 1.5
+MIN_DROPLET_PARTICLES = 4   # smaller clusters are counted as stray particles, not droplets
+
+
+def droplet_labels(x, dx):
+    """Label of the connected component of every particle and the label of the largest one."""
+    tree = cKDTree(x)
+    pairs = tree.query_pairs(LINK_LENGTH * dx, output_type="ndarray")
+    n = x.shape[0]
+    graph = coo_matrix((np.ones(len(pairs)), (pairs[:, 0], pairs[:, 1])), shape=(n, n))
+    _, labels = connected_components(graph, directed=False)
+    counts = np.bincount(labels)
+    return labels, int(np.argmax(counts)), counts
+
+
+def _lateral_diameter(points, dim, dx):
+    if points.shape[0] == 0:
+        return 0.0
+    lateral = points[:, : dim - 1]
+    if dim == 2:
+        return float(lateral.max() - lateral.min() + dx)
+    r = np.sqrt(((lateral - lateral.mean(axis=0)) ** 2).sum(axis=1))
+    return float(2.0 * r.max() + dx)
+
+
+def impact_diagnostics(x, v, m, dx, d0):
+    """One time-series row: beta, beta_extent, height (m), kinetic energy (J), liquid mass (kg), droplets."""
+    dim = x.shape[1]
+    labels, main, counts = droplet_labels(x, dx)
+    body = x[labels == main]
+    contact = body[body[:, -1] < CONTACT_LAYER * dx]
+    detached = [c for c in range(len(counts)) if c != main and counts[c] >= MIN_DROPLET_PARTICLES]
+    all_contact = x[:, -1] < CONTACT_LAYER * dx
+    return {
+        "beta": _lateral_diameter(contact, dim, dx) / d0,
+        "beta_extent": _lateral_diameter(body, dim, dx) / d0,
+        "height_m": float(body[:, -1].max() + 0.5 * dx),
+        "kinetic_energy_J": float(0.5 * np.sum(m * np.einsum("ij,ij->i", v, v))),
+        "liquid_mass_kg": float(m.sum()),
+        "main_body_in_contact": bool(contact.shape[0] > 0),
+        "droplets_detached": len(detached),
+        "droplets_off_wall": sum(1 for c in detached if not np.any(all_contact[labels == c])),
+    }
+
+
+def classify_regime(rows):
+    """Impact regime from the time series (DESIGN.md Sec. 7):
+
+    'rebound' -- the main body touched the wall and left it again, nothing stayed;
+    'partial-rebound' -- the main body left the wall but liquid stayed on it;
+    'splash' -- secondary droplets left the wall while the main body stayed on it;
+    'breakup' -- the liquid on the wall broke into several pieces, none leaving the wall;
+    'deposition' -- one body, spreading and receding on the wall.
+    """
+    touched = [r for r in rows if r["t_s"] >= 0.0]
+    if not touched:
+        return "no-contact"
+    last = touched[-1]
+    had_contact = any(r["main_body_in_contact"] for r in touched)
+    if had_contact and not last["main_body_in_contact"]:
+        return "partial-rebound" if last["droplets_detached"] > last["droplets_off_wall"] else "rebound"
+    if any(r["droplets_off_wall"] > 0 for r in touched):
+        return "splash"
+    if any(r["droplets_detached"] > 0 for r in touched):
+        return "breakup"
+    return "deposition"

@@ -1,0 +1,80 @@
+"""Run-directory files: ParaView snapshots (.vtu via meshio + a .pvd index), atomic checkpoints."""
+import json
+import os
+import tempfile
+from pathlib import Path
+from xml.sax.saxutils import quoteattr
+
+import meshio
+import numpy as np
+
+from .sph.state import ParticleState
+
+
+def _atomic_write(path, write):
+    """Write through ``write(tmp_path)`` into a temporary file, then rename it onto ``path``."""
+    path = Path(path)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=path.name + ".", suffix=".tmp")
+    os.close(fd)
+    try:
+        write(tmp)
+        os.replace(tmp, path)
+    except BaseException:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+        raise
+
+
+def _padded(points):
+    out = np.zeros((points.shape[0], 3))
+    out[:, : points.shape[1]] = points
+    return out
+
+
+def write_points_vtu(path, points, fields):
+    """A cloud of points as an unstructured grid of vertices; ``fields`` name -> per-point arrays."""
+    n = points.shape[0]
+    data = {k: (_padded(v) if v.ndim == 2 else v) for k, v in fields.items()}
+    mesh = meshio.Mesh(_padded(points), [("vertex", np.arange(n).reshape(-1, 1))], point_data=data)
+    _atomic_write(path, lambda tmp: meshio.write(tmp, mesh, file_format="vtu"))
+
+
+class SnapshotSeries:
+    """Numbered ``fluid_NNNNN.vtu`` files indexed by ``fluid.pvd``, which ParaView opens as a time series."""
+
+    def __init__(self, directory, entries=()):
+        self.directory = Path(directory)
+        self.entries = list(entries)   # (time_s, file name)
+
+    def write(self, t, state, pressure):
+        name = f"fluid_{len(self.entries):05d}.vtu"
+        write_points_vtu(self.directory / name, state.x,
+                         {"velocity": state.v, "density": state.rho, "pressure": pressure, "mass": state.m,
+                          "id": state.ids.astype(np.int64)})
+        self.entries.append((t, name))
+        lines = ['<?xml version="1.0"?>', '<VTKFile type="Collection" version="0.1">', "  <Collection>"]
+        lines += [f'    <DataSet timestep="{time:.9g}" part="0" file={quoteattr(f)}/>' for time, f in self.entries]
+        lines += ["  </Collection>", "</VTKFile>", ""]
+        _atomic_write(self.directory / "fluid.pvd", lambda tmp: Path(tmp).write_text("\n".join(lines)))
+
+
+def save_checkpoint(path, state, meta):
+    """State arrays plus JSON-able ``meta`` in one .npz, replaced atomically (a kill leaves the old one)."""
+    arrays = {k: np.asarray(v) for k, v in state.arrays().items()}
+    arrays["meta_json"] = np.array(json.dumps(meta))
+
+    def write(tmp):
+        with open(tmp, "wb") as fh:
+            np.savez(fh, **arrays)
+            fh.flush()
+            os.fsync(fh.fileno())
+
+    _atomic_write(path, write)
+
+
+def load_checkpoint(path):
+    """Return (ParticleState, meta) from :func:`save_checkpoint`."""
+    with np.load(path) as data:
+        meta = json.loads(str(data["meta_json"]))
+        state = ParticleState.from_arrays({k: data[k] for k in data.files if k != "meta_json"})
+    return state, meta

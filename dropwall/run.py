@@ -1,0 +1,193 @@
+"""The solver loop of a case: step, sample, snapshot, checkpoint, resume, and write the results."""
+import hashlib
+import json
+import math
+import platform
+import sys
+import time
+from pathlib import Path
+
+import numba
+import numpy as np
+import pandas as pd
+
+from . import __version__
+from .diagnostics import classify_regime, impact_diagnostics
+from .output import SnapshotSeries, load_checkpoint, save_checkpoint, write_points_vtu
+from .scene import impact_scene
+from .sph.eos import pressure_field
+from .sph.integrator import Integrator
+from .sph.state import SimulationUnstable
+
+CHECKPOINT = "checkpoint.npz"
+
+
+class ResumeError(RuntimeError):
+    """A checkpoint that cannot be continued (missing, or written for another case)."""
+
+
+def versions():
+    """Versions of the code and the libraries that produced a result."""
+    import cantera
+    import CoolProp
+    return {"dropwall": __version__, "python": platform.python_version(), "numpy": np.__version__,
+            "numba": numba.__version__, "CoolProp": CoolProp.__version__, "cantera": cantera.__version__}
+
+
+def _case_digest(resolved):
+    body = {k: v for k, v in resolved.items() if k not in ("name", "description")}
+    body["numerics"] = {k: v for k, v in body["numerics"].items() if k != "threads"}
+    return hashlib.sha256(json.dumps(body, sort_keys=True).encode()).hexdigest()
+
+
+class _Progress:
+    """tqdm bar over simulated time on a terminal; nothing when output is not a terminal."""
+
+    def __init__(self, total_ms, done_ms, enabled):
+        self.bar = None
+        if enabled:
+            from tqdm import tqdm
+            self.bar = tqdm(total=round(total_ms, 6), initial=round(done_ms, 6), unit="ms", unit_scale=False,
+                            bar_format="{l_bar}{bar}| {n:.3f}/{total:.3f} ms [{elapsed}<{remaining}]")
+
+    def to(self, done_ms):
+        if self.bar is not None:
+            self.bar.update(done_ms - self.bar.n)
+
+    def close(self):
+        if self.bar is not None:
+            self.bar.close()
+
+
+def run_case(case, out_dir, resume=False, progress=None):
+    """Run ``case`` into ``out_dir``; returns the summary dict. Raises SimulationUnstable after
+    writing what it had (time series, summary with the cause, ``last_good.vtu``)."""
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    if case.numerics.threads:
+        numba.set_num_threads(min(case.numerics.threads, numba.config.NUMBA_NUM_THREADS))
+    resolved = case.resolved()
+    digest = _case_digest(resolved)
+    scene = impact_scene(case)
+    state, rows, snapshots, limit_counts, wall_before = scene.state, [], SnapshotSeries(out), {}, 0.0
+    if resume:
+        state, rows, snapshots, limit_counts, wall_before = _resume(out, digest)
+    else:
+        case.write_resolved(out / "case.resolved.yaml")
+        write_points_vtu(out / "wall.vtu", scene.state.wall_x, {})
+    integ = Integrator(state, scene.prm, coeffs=scene.coeffs, containment=scene.containment,
+                       containment_hint=scene.containment_hint)
+    integ.limit_counts = dict(limit_counts)
+    num = case.numerics
+    t0 = scene.contact_time
+    next_sample = _next_after(rows[-1]["t_s"] if rows else None, num.sample_interval)
+    next_output = _next_after(snapshots.entries[-1][0] if snapshots.entries else None, num.output_interval)
+    bar = _Progress(num.end_time * 1e3, max(state.t - t0, 0.0) * 1e3,
+                    sys.stderr.isatty() if progress is None else progress)
+    clock = time.perf_counter()
+    steps_before = state.step
+
+    def wall_time():
+        return wall_before + time.perf_counter() - clock
+
+    def record(t_rel):
+        rows.append({"t_s": t_rel, "step": state.step, **impact_diagnostics(state.x, state.v, state.m, scene.dx,
+                                                                             scene.diameter),
+                     "max_density_deviation": float(np.max(np.abs(state.rho / scene.prm.rho0 - 1.0)))})
+
+    def snapshot(t_rel):
+        p = np.empty_like(state.rho)
+        prm = scene.prm
+        pressure_field(prm.eos, state.rho, prm.rho0, prm.c0, prm.gamma, prm.p_back, p)
+        snapshots.write(t_rel, state, p)
+        meta = {"case_digest": digest, "rows": rows, "snapshots": snapshots.entries,
+                "limit_counts": integ.limit_counts, "wall_time_s": wall_time()}
+        save_checkpoint(out / CHECKPOINT, state, meta)
+        integ.invalidate_neighbours()
+
+    if not rows:
+        record(state.t - t0)
+        snapshot(state.t - t0)
+    status, failure = "completed", None
+    try:
+        while state.t < scene.end_time * (1.0 - 1e-12):
+            integ.step(state, scene.end_time)
+            t_rel = state.t - t0
+            done = state.t >= scene.end_time * (1.0 - 1e-12)
+            if t_rel >= next_sample - 1e-12 or done:
+                record(t_rel)
+                next_sample = _next_after(t_rel, num.sample_interval)
+            if t_rel >= next_output - 1e-12 or done:
+                snapshot(t_rel)
+                next_output = _next_after(t_rel, num.output_interval)
+            bar.to(max(t_rel, 0.0) * 1e3)
+    except SimulationUnstable as err:
+        status, failure = "unstable", err
+        write_points_vtu(out / "last_good.vtu", state.x, {"velocity": state.v, "density": state.rho})
+    finally:
+        bar.close()
+    summary = _summarise(case, scene, rows, state, integ, status, failure, wall_time(), state.step - steps_before)
+    _write_results(out, rows, summary)
+    if failure is not None:
+        raise failure
+    return summary
+
+
+def _next_after(t, interval):
+    """The first multiple of ``interval`` after time ``t`` (None: the start)."""
+    if t is None:
+        return 0.0
+    return (math.floor(t / interval + 1e-9) + 1) * interval
+
+
+def _resume(out, digest):
+    path = out / CHECKPOINT
+    if not path.exists():
+        raise ResumeError(f"--resume: no checkpoint at {path}")
+    state, meta = load_checkpoint(path)
+    if meta["case_digest"] != digest:
+        raise ResumeError(f"--resume: {path} was written for a different case; run without --resume "
+                          "or use another --out directory")
+    rows = meta["rows"]
+    entries = [tuple(e) for e in meta["snapshots"]]
+    return state, rows, SnapshotSeries(out, entries), meta["limit_counts"], meta["wall_time_s"]
+
+
+def _summarise(case, scene, rows, state, integ, status, failure, wall_time_s, steps_this_run):
+    contact_rows = [r for r in rows if r["t_s"] >= 0.0] or rows
+    best = max(contact_rows, key=lambda r: r["beta"])
+    d0, rho, mu, sigma = scene.diameter, scene.liquid.rho, scene.liquid.mu, scene.liquid.sigma
+    u0 = scene.speed
+    summary = {
+        "case": case.name, "status": status,
+        "beta_max": best["beta"], "t_beta_max_s": best["t_s"],
+        "beta_extent_max": max(r["beta_extent"] for r in contact_rows),
+        "regime": classify_regime(rows),
+        "We": rho * u0 * u0 * d0 / sigma, "Re": rho * u0 * d0 / mu,
+        "wall_time_s": wall_time_s, "steps": state.step, "particles": state.n_fluid,
+        "wall_particles": state.n_wall, "particles_per_diameter": case.numerics.particles_per_diameter,
+        "dimension": case.numerics.dimension,
+        "particle_steps_per_s": (state.n_fluid * steps_this_run / wall_time_s) if wall_time_s > 0 else None,
+        "dt_limit_counts": dict(integ.limit_counts), "sound_speed_m_s": scene.prm.c0,
+        "max_density_deviation": max(r["max_density_deviation"] for r in rows),
+        "liquid": {k: getattr(scene.liquid, k) for k in ("T_K", "p_Pa", "rho", "mu", "sigma")},
+        "notes": scene.notes, "versions": versions(),
+    }
+    if failure is not None:
+        summary["failure"] = {"cause": failure.cause, "step": failure.step, "t_s": failure.t - scene.contact_time,
+                              "detail": failure.detail, "last_good_state": "last_good.vtu",
+                              "last_checkpoint": CHECKPOINT}
+    return summary
+
+
+def _write_results(out, rows, summary):
+    frame = pd.DataFrame(rows)
+    frame.to_csv(out / "timeseries.csv", index=False)
+    (out / "summary.json").write_text(json.dumps(summary, indent=2))
+    try:
+        from .report import plot_spread
+    except ImportError:
+        summary["notes"].append("matplotlib is not installed: no plots (pip install dropwall[plots])")
+        (out / "summary.json").write_text(json.dumps(summary, indent=2))
+        return
+    plot_spread(frame, summary, out / "spread_factor.png")

@@ -1,0 +1,204 @@
+"""One time step of the weakly compressible SPH system: a second-order predictor-corrector.
+
+Explicit midpoint (evaluate-predict-evaluate-correct, as in Monaghan 1989, J. Comput. Phys. 82:1):
+
+    v* = v + dt/2 a(n),  x* = x + dt/2 v,  rho* = rho + dt/2 D(n)
+    v' = v + dt a(*),    x' = x + dt (v + v')/2,  rho' = rho + dt D(*)
+
+The state is only replaced once the new one has passed the checks, so a failing step leaves the
+last good state in place.
+"""
+import numpy as np
+
+from .eos import pressure_field
+from .neighbours import Grid, bin_particles, pair_list, transpose_pairs
+from .rates import fluid_rates
+from .shifting import shift_positions
+from .state import SimulationUnstable, WallFields
+from .timestep import StepCoefficients, max_norm, stable_step
+from .walls import extrapolate_wall_state
+from .kernels import SUPPORT_RADIUS
+
+SKIN = 0.3  # neighbour-list margin beyond the kernel support, in units of h
+REBUILD_AFTER = 0.05  # rebuild the lists once a particle has moved this far (units of h) since the last build;
+# a step that carries a particle beyond SKIN/2 from its build position is redone with fresh lists
+DT_COLLAPSE_FRACTION = 1e-3  # dt below this fraction of the first step means the run has broken down
+
+
+class Integrator:
+    """Advances a :class:`ParticleState` in place.
+
+    ``periodic`` = (lower, length) arrays per axis: the fluid wraps into [lower, lower + length)
+    along every axis with length > 0.
+
+    ``containment`` = (lower, upper) arrays per axis: a fluid particle outside them has gone through
+    a wall. ``fixed_dt`` (s) replaces the adaptive step when given.
+    """
+
+    def __init__(self, state, prm, periodic=None, coeffs=StepCoefficients(), fixed_dt=None, containment=None,
+                 containment_hint=""):
+        dim = state.dim
+        self.prm = prm
+        self.box = np.zeros(3)
+        self.periodic_lower = np.zeros(3)
+        if periodic is not None:
+            self.periodic_lower[:dim], self.box[:dim] = periodic
+        self.coeffs = coeffs
+        self.fixed_dt = fixed_dt
+        self.containment = containment
+        self.containment_hint = containment_hint
+        self.walls = WallFields.zeros(state.n_wall, dim)
+        self.limit_counts = {}
+        self._lists = None
+        self._x_built = None
+        if state.n_wall:
+            self.wall_lower = state.wall_x.min(axis=0)
+            self.wall_upper = state.wall_x.max(axis=0)
+
+    # -- evaluation -------------------------------------------------------------------------------
+    def invalidate_neighbours(self):
+        """Force a fresh neighbour build (and cell sort) at the next step, e.g. after a checkpoint, so that
+        a resumed run takes exactly the same steps."""
+        self._lists = None
+
+    def _current_neighbours(self, state):
+        """Verlet-list reuse: rebuild only when some particle has moved more than REBUILD_AFTER * h."""
+        if self._lists is None or self._moved(state.x) > REBUILD_AFTER * self.prm.h:
+            self._lists = self._neighbours(state)
+            self._x_built = state.x.copy()
+        return self._lists
+
+    def _neighbours(self, state):
+        """Sort the fluid by cell (memory locality), then build fluid-fluid, fluid-wall, wall-fluid lists."""
+        x = state.x
+        lower, upper = x.min(axis=0), x.max(axis=0)
+        if state.n_wall:
+            lower, upper = np.minimum(lower, self.wall_lower), np.maximum(upper, self.wall_upper)
+        periodic = self.box[:state.dim] > 0.0
+        lower[periodic] = self.periodic_lower[:state.dim][periodic]
+        radius = (SUPPORT_RADIUS + SKIN) * self.prm.h
+        g = Grid(lower, upper, radius, self.box[:state.dim])
+        args = (state.dim, g.origin, g.cell_size, g.ncell, g.box, radius)
+        _, order = bin_particles(x, state.dim, g.origin, g.cell_size, g.ncell, g.box)
+        state.permute(order)
+        x = state.x
+        capacity = int((2.0 * radius / self.prm.dx) ** state.dim)   # a lattice cube around the ball
+        ff = pair_list(x, x, *args, True, capacity)
+        near = np.flatnonzero(np.all((state.wall_x >= x.min(axis=0) - radius) &
+                                     (state.wall_x <= x.max(axis=0) + radius), axis=1))
+        fw_start, fw_local = pair_list(x, state.wall_x[near], *args, False, capacity)
+        fw = (fw_start, near[fw_local])
+        wf = transpose_pairs(fw[0], fw[1], state.n_wall)
+        return ff, fw, wf
+
+    def _rates(self, state, x, v, rho, lists):
+        prm = self.prm
+        p = np.empty_like(rho)
+        pressure_field(prm.eos, rho, prm.rho0, prm.c0, prm.gamma, prm.p_back, p)
+        (ffs, ff), (fws, fw), (wfs, wf) = lists
+        w = self.walls
+        extrapolate_wall_state(state.wall_x, state.wall_v, w.a, x, v, rho, p, wfs, wf, prm, state.wall_volume,
+                               w.p, w.rho, w.m, w.v_noslip)
+        acc = np.empty_like(v)
+        drho = np.empty_like(rho)
+        fluid_rates(x, v, rho, p, state.m, state.wall_x, state.wall_v, w.v_noslip, w.rho, w.p, w.m,
+                    ffs, ff, fws, fw, self.box, prm, acc, drho)
+        return acc, drho
+
+    def _moved(self, x):
+        """Largest distance (m, minimum image on periodic axes) of ``x`` from the positions at the last build."""
+        d = x - self._x_built
+        for k in range(d.shape[1]):
+            if self.box[k] > 0.0:
+                d[:, k] -= self.box[k] * np.rint(d[:, k] / self.box[k])
+        return max_norm(d)
+
+    def _wrap(self, x):
+        for d in range(x.shape[1]):
+            if self.box[d] > 0.0:
+                x[:, d] = np.mod(x[:, d] - self.periodic_lower[d], self.box[d]) + self.periodic_lower[d]
+
+    # -- the step ---------------------------------------------------------------------------------
+    def step(self, state, t_end):
+        """Advance one step (not beyond ``t_end``); returns (dt, active limit name).
+
+        If the step moved a particle beyond half the neighbour skin from where the lists were built,
+        the lists missed pairs: the step is redone once with fresh lists.
+        """
+        for attempt in range(2):
+            lists = self._current_neighbours(state)
+            dt, limit, x_half, x_new, v_new, rho_new = self._trial_step(state, t_end, lists)
+            reach = max(self._moved(x_half), self._moved(x_new))
+            if reach <= 0.5 * SKIN * self.prm.h:
+                break
+            self._lists = None
+        else:
+            raise SimulationUnstable(
+                "particle jumped in one step", state.step, state.t,
+                f"a particle moved {reach:.3e} m in one step, more than half the neighbour skin "
+                f"({0.5 * SKIN * self.prm.h:.3e} m): the time step no longer resolves its motion")
+        self._check_new_state(state, x_new, v_new, rho_new)
+        self._wrap(x_new)
+        state.x, state.v, state.rho = x_new, v_new, rho_new
+        state.t += dt
+        state.step += 1
+        if state.dt_first == 0.0 and limit not in ("end_time", "fixed"):
+            state.dt_first = dt
+        self.limit_counts[limit] = self.limit_counts.get(limit, 0) + 1
+        return dt, limit
+
+    def _trial_step(self, state, t_end, lists):
+        """The predictor-corrector from the current state, without touching it."""
+        acc0, drho0 = self._rates(state, state.x, state.v, state.rho, lists)
+        speed_max = max_norm(state.v)
+        if self.fixed_dt:
+            dt, limit = self.fixed_dt, "fixed"
+        else:
+            dt, limit = stable_step(self.prm, self.coeffs, speed_max, max_norm(acc0))
+        if t_end - state.t < dt * (1.0 + 1e-9):
+            dt, limit = t_end - state.t, "end_time"
+        self._check_step(state, dt, limit)
+        half = 0.5 * dt
+        x_half = state.x + half * state.v
+        acc1, drho1 = self._rates(state, x_half, state.v + half * acc0, state.rho + half * drho0, lists)
+        v_new = state.v + dt * acc1
+        x_new = state.x + half * (state.v + v_new)
+        rho_new = state.rho + dt * drho1
+        if self.prm.shift > 0.0:
+            shift_positions(x_new, state.m, rho_new, state.wall_x, self.walls.m, self.walls.rho,
+                            lists[0][0], lists[0][1], lists[1][0], lists[1][1], self.box, self.prm,
+                            max(speed_max, max_norm(v_new)), dt)
+        return dt, limit, x_half, x_new, v_new, rho_new
+
+    # -- checks -----------------------------------------------------------------------------------
+    def _check_step(self, state, dt, limit):
+        if not np.isfinite(dt):
+            raise SimulationUnstable("non-finite time step", state.step, state.t,
+                                     "the velocities or accelerations are NaN/inf")
+        if limit in ("end_time", "fixed") or state.dt_first == 0.0:
+            return
+        if dt < DT_COLLAPSE_FRACTION * state.dt_first:
+            raise SimulationUnstable(
+                "time step collapsed", state.step, state.t,
+                f"dt = {dt:.3e} s ({limit} limit) is below {DT_COLLAPSE_FRACTION:g} x the first step "
+                f"{state.dt_first:.3e} s: velocities or accelerations have blown up")
+
+    def _check_new_state(self, state, x, v, rho):
+        for name, arr in (("position", x), ("velocity", v), ("density", rho)):
+            bad = ~np.isfinite(arr).reshape(arr.shape[0], -1).all(axis=1)
+            if bad.any():
+                raise SimulationUnstable(
+                    f"non-finite {name}", state.step, state.t,
+                    f"{int(bad.sum())} particle(s) have NaN/inf {name}, e.g. id {int(state.ids[bad][0])}")
+        if (rho <= 0.0).any():
+            raise SimulationUnstable("non-positive density", state.step, state.t,
+                                     f"{int((rho <= 0).sum())} particle(s) reached rho <= 0")
+        if self.containment is not None:
+            lower, upper = self.containment
+            out = ((x < lower) | (x > upper)).any(axis=1)
+            if out.any():
+                i = int(np.flatnonzero(out)[0])
+                raise SimulationUnstable(
+                    "particles leaked through a wall", state.step, state.t,
+                    f"{int(out.sum())} fluid particle(s) left the wall-bounded region, e.g. id {int(state.ids[i])} "
+                    f"at {np.array2string(x[i], precision=4)} m. {self.containment_hint}".strip())

@@ -1,0 +1,69 @@
+"""Numerical and physical constants handed to the compiled loops as one typed record."""
+from typing import NamedTuple
+
+import numpy as np
+
+from .eos import EOS_IDS
+from .kernels import KERNEL_IDS, SUPPORT_RADIUS, kernel_dwdq, kernel_norm
+
+LAPLACIAN_EPS = 0.01  # eps = LAPLACIAN_EPS h^2 in the 1/(r^2 + eps) of the second-derivative operators
+
+
+class SPHParams(NamedTuple):
+    """Everything a pair loop needs besides the particle arrays (SI units)."""
+
+    dim: int              # 2 or 3
+    kernel: int           # kernels.KERNEL_IDS
+    h: float              # smoothing length (m)
+    kernel_norm: float    # kernels.kernel_norm(kernel, dim, h)
+    dx: float             # initial particle spacing (m)
+    eos: int              # eos.EOS_IDS
+    rho0: float           # reference density (kg/m^3)
+    c0: float             # numerical speed of sound (m/s)
+    gamma: float          # Tait exponent
+    p_back: float         # background pressure (Pa)
+    mu: float             # dynamic viscosity of the liquid (Pa s); 0 switches laminar viscosity off
+    visc_lattice: float   # 1 / (lattice consistency of the viscous operator), see viscous_lattice_factor
+    alpha_av: float       # Monaghan artificial viscosity alpha (0 = off)
+    beta_av: float        # Monaghan artificial viscosity beta
+    delta: float          # delta-SPH density-diffusion coefficient (0 = off)
+    gx: float             # gravity (m/s^2), components along the axes
+    gy: float
+    gz: float
+    shift: float          # particle-shifting coefficient (0 = off)
+
+
+def viscous_lattice_factor(kernel, dim, smoothing_ratio):
+    """What the Morris viscous operator gives for the Laplacian of u = z^2 (exactly 2) on the initial
+    square/cubic lattice, divided by 2.
+
+    The operator 2 sum_b V_b (u_a - u_b) (x_ab . grad W)/(r^2 + eps) is consistent only in the
+    continuum limit; on a lattice with h = 1.3 dx the Wendland C2 kernel gives 0.963 (2-D), i.e. a
+    viscosity 3.7 % too low, which shows directly in Poiseuille flow. Dividing the viscous term by this
+    factor makes it exact for quadratic fields on the initial lattice (the same idea as the kernel
+    gradient renormalisation of Randles & Libersky 1996, CMAME 139:375, applied as one constant).
+    """
+    h = smoothing_ratio
+    reach = int(np.ceil(SUPPORT_RADIUS * h))
+    ticks = np.arange(-reach, reach + 1, dtype=float)
+    pts = np.stack(np.meshgrid(*([ticks] * dim), indexing="ij"), axis=-1).reshape(-1, dim)
+    r = np.sqrt((pts ** 2).sum(axis=1))
+    keep = (r > 0) & (r < SUPPORT_RADIUS * h)
+    pts, r = pts[keep], r[keep]
+    norm = kernel_norm(kernel, dim, h)
+    fab = np.array([kernel_dwdq(kernel, q, norm) for q in r / h]) / (h * r)
+    du = -pts[:, -1] ** 2                     # u_a - u_b with a at the origin
+    lap = np.sum(2.0 * du * r * r * fab / (r * r + LAPLACIAN_EPS * h * h))
+    return lap / 2.0
+
+
+def make_params(dim, kernel, dx, smoothing_ratio, rho0, c0, eos="tait", gamma=7.0, p_back=0.0, mu=0.0,
+                alpha=0.0, beta=0.0, delta=0.0, gravity=(0.0, 0.0, 0.0), shift=0.0):
+    """An :class:`SPHParams` from names and physical values; ``gravity`` has one component per axis."""
+    kid = KERNEL_IDS[kernel]
+    h = smoothing_ratio * dx
+    g = list(gravity) + [0.0] * (3 - len(gravity))
+    return SPHParams(dim=dim, kernel=kid, h=h, kernel_norm=kernel_norm(kid, dim, h), dx=dx, eos=EOS_IDS[eos],
+                     rho0=rho0, c0=c0, gamma=gamma, p_back=p_back, mu=mu,
+                     visc_lattice=1.0 / viscous_lattice_factor(kid, dim, smoothing_ratio),
+                     alpha_av=alpha, beta_av=beta, delta=delta, gx=g[0], gy=g[1], gz=g[2], shift=shift)

@@ -1,0 +1,72 @@
+"""Particle state as a struct of arrays (SI units), and the error raised when it goes bad."""
+from dataclasses import dataclass, field
+
+import numpy as np
+
+
+@dataclass
+class ParticleState:
+    """Fluid particles (x, v, rho, m, ids) and static wall particles; ``t`` (s), ``step``."""
+
+    x: np.ndarray            # (N, dim) positions, m
+    v: np.ndarray            # (N, dim) velocities, m/s
+    rho: np.ndarray          # (N,) densities, kg/m^3
+    m: np.ndarray            # (N,) masses, kg
+    ids: np.ndarray          # (N,) particle ids, kept through permutations
+    wall_x: np.ndarray       # (Nw, dim) wall particle positions, m
+    wall_v: np.ndarray       # (Nw, dim) prescribed wall velocities, m/s
+    wall_volume: float       # volume of one wall particle, m^dim
+    t: float = 0.0
+    step: int = 0
+    dt_first: float = 0.0    # the first adaptive step (s), reference for the collapse check
+
+    @property
+    def dim(self):
+        return self.x.shape[1]
+
+    @property
+    def n_fluid(self):
+        return self.x.shape[0]
+
+    @property
+    def n_wall(self):
+        return self.wall_x.shape[0]
+
+    def permute(self, order):
+        """Reorder the fluid particles (all per-particle arrays) by ``order``."""
+        self.x, self.v, self.rho, self.m, self.ids = (a[order] for a in (self.x, self.v, self.rho, self.m, self.ids))
+
+    def arrays(self):
+        """Every array and scalar, for checkpoints."""
+        return {"x": self.x, "v": self.v, "rho": self.rho, "m": self.m, "ids": self.ids,
+                "wall_x": self.wall_x, "wall_v": self.wall_v, "wall_volume": self.wall_volume,
+                "t": self.t, "step": self.step, "dt_first": self.dt_first}
+
+    @classmethod
+    def from_arrays(cls, data):
+        scalars = {"wall_volume": float, "t": float, "step": int, "dt_first": float}
+        kw = {k: (scalars[k](data[k]) if k in scalars else np.array(data[k])) for k in cls.__dataclass_fields__}
+        return cls(**kw)
+
+
+@dataclass
+class WallFields:
+    """Quantities the walls take from the fluid each evaluation (Adami et al. 2012)."""
+
+    p: np.ndarray
+    rho: np.ndarray
+    m: np.ndarray
+    v_noslip: np.ndarray
+    a: np.ndarray = field(default=None)
+
+    @classmethod
+    def zeros(cls, n, dim):
+        return cls(np.zeros(n), np.zeros(n), np.zeros(n), np.zeros((n, dim)), np.zeros((n, dim)))
+
+
+class SimulationUnstable(RuntimeError):
+    """The run left the physically admissible state; carries the cause, step and time."""
+
+    def __init__(self, cause, step, t, detail):
+        self.cause, self.step, self.t, self.detail = cause, step, t, detail
+        super().__init__(f"simulation stopped at step {step}, t = {t:.6g} s: {cause} -- {detail}")

@@ -1,0 +1,38 @@
+"""Adaptive time step: the smallest of the stability limits, and which one it was.
+
+* acoustic CFL: dt <= C_cfl h / (c0 + |v|_max)  (Monaghan 1989, J. Comput. Phys. 82:1; Morris et al. 1997, Eq. (44))
+* viscous:      dt <= C_visc h^2 rho0 / mu      (Morris et al. 1997, J. Comput. Phys. 136:214, Eq. (45))
+* body force:   dt <= C_force sqrt(h / |a|_max)  (Monaghan 1989; Morris et al. 1997, Eq. (46))
+"""
+import math
+from typing import NamedTuple
+
+import numpy as np
+
+LIMITS = ("cfl", "viscous", "force", "fixed", "end_time")
+
+
+class StepCoefficients(NamedTuple):
+    """Safety factors of the limits; Morris et al. 1997 use 0.25, 0.125, 0.25."""
+
+    cfl: float = 0.25
+    viscous: float = 0.125
+    force: float = 0.25
+
+
+def max_norm(vectors):
+    """Largest Euclidean norm of the rows of an (N, dim) array (0 for N = 0)."""
+    if vectors.shape[0] == 0:
+        return 0.0
+    return float(np.sqrt(np.max(np.einsum("ij,ij->i", vectors, vectors))))
+
+
+def stable_step(prm, coeffs, speed_max, accel_max):
+    """Return (dt in s, name of the active limit) for the current state."""
+    limits = {"cfl": coeffs.cfl * prm.h / (prm.c0 + speed_max)}
+    if prm.mu > 0.0:
+        limits["viscous"] = coeffs.viscous * prm.h * prm.h * prm.rho0 / prm.mu
+    if accel_max > 0.0:
+        limits["force"] = coeffs.force * math.sqrt(prm.h / accel_max)
+    name = min(limits, key=limits.get)
+    return limits[name], name

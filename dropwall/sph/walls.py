@@ -1,0 +1,53 @@
+"""Solid walls as dummy particles (Adami, Hu & Adams 2012, J. Comput. Phys. 231:7057).
+
+Each wall particle takes, from the fluid around it, the pressure that enforces impermeability and a
+mirrored velocity that enforces no-slip; its density follows from the fluid's equation of state.
+"""
+import numpy as np
+from numba import njit, prange
+
+from .eos import density
+from .kernels import kernel_value
+
+
+@njit(parallel=True, cache=True)
+def extrapolate_wall_state(xw, vw, aw, x, v, rho, p, wf_start, wf, prm, vol_w, pw, rhow, mw, vw_noslip):
+    """Fill wall pressure ``pw`` (Pa), density ``rhow``, mass ``mw = rhow * vol_w`` and no-slip velocity.
+
+    Adami et al. 2012, Eq. (27): p_w = [sum_f p_f W_wf + (g - a_w) . sum_f rho_f x_wf W_wf] / sum_f W_wf,
+    Eq. (22)-(23): v~_w = 2 v_w - sum_f v_f W_wf / sum_f W_wf. A wall particle with no fluid in reach
+    keeps the background pressure and its own velocity.
+    """
+    nw = xw.shape[0]
+    dim = prm.dim
+    h = prm.h
+    for w in prange(nw):
+        sum_w = 0.0
+        sum_p = 0.0
+        sum_rho_gx = 0.0
+        v_avg = np.zeros(3)
+        for k in range(wf_start[w], wf_start[w + 1]):
+            f = wf[k]
+            r2 = 0.0
+            g_dot_x = 0.0
+            for d in range(dim):
+                dx = xw[w, d] - x[f, d]
+                r2 += dx * dx
+                g_d = prm.gx if d == 0 else (prm.gy if d == 1 else prm.gz)
+                g_dot_x += (g_d - aw[w, d]) * dx
+            wgt = kernel_value(prm.kernel, np.sqrt(r2) / h, prm.kernel_norm)
+            sum_w += wgt
+            sum_p += p[f] * wgt
+            sum_rho_gx += rho[f] * g_dot_x * wgt
+            for d in range(dim):
+                v_avg[d] += v[f, d] * wgt
+        if sum_w > 0.0:
+            pw[w] = (sum_p + sum_rho_gx) / sum_w
+            for d in range(dim):
+                vw_noslip[w, d] = 2.0 * vw[w, d] - v_avg[d] / sum_w
+        else:
+            pw[w] = prm.p_back
+            for d in range(dim):
+                vw_noslip[w, d] = vw[w, d]
+        rhow[w] = density(prm.eos, pw[w], prm.rho0, prm.c0, prm.gamma, prm.p_back)
+        mw[w] = rhow[w] * vol_w

@@ -1,0 +1,19 @@
+"""Shared fixtures: small, fast particle sets."""
+import numpy as np
+import pytest
+
+from dropwall.case import load_case
+from dropwall.paths import CASES
+
+
+@pytest.fixture
+def rng():
+    return np.random.default_rng(12345)
+
+
+@pytest.fixture
+def small_2d_case():
+    """The default case in planar 2-D at low resolution, 0.4 ms after contact (seconds to run)."""
+    return load_case(CASES / "chandra-24C.yaml", ["numerics.dimension=2", "numerics.particles_per_diameter=12",
+                                                   "numerics.end_time=0.4 ms", "numerics.output_interval=0.1 ms",
+                                                   "numerics.sample_interval=0.02 ms"])

@@ -1,0 +1,99 @@
+"""Case files: schema, units, errors that name key, value and what is allowed; extends and --set."""
+import pytest
+import yaml
+
+from dropwall.case import SCHEMA, CaseError, load_case, validate
+from dropwall.paths import CASES
+
+DEFAULT = CASES / "chandra-24C.yaml"
+
+
+def raw_default():
+    return yaml.safe_load(DEFAULT.read_text())
+
+
+def test_default_case_resolves_to_si():
+    case = load_case(DEFAULT)
+    assert case.drop.diameter == pytest.approx(1.5e-3)
+    assert case.drop.temperature == pytest.approx(297.15)
+    assert case.ambient.pressure == pytest.approx(101325.0)
+    assert case.numerics.end_time == pytest.approx(4e-3)
+    assert case.wall.contact_angle == pytest.approx(30.0)
+
+
+def test_contract_key_paths_exist():
+    for key in ["drop.fluid", "drop.diameter", "drop.velocity", "drop.temperature", "wall.material",
+                "wall.temperature", "wall.contact_angle", "wall.inclination", "ambient.gas", "ambient.pressure",
+                "ambient.temperature", "numerics.dimension", "numerics.particles_per_diameter", "numerics.kernel",
+                "numerics.end_time", "numerics.output_interval"]:
+        section, name = key.split(".")
+        assert name in SCHEMA[section], key
+    assert "physics" in SCHEMA
+
+
+@pytest.mark.parametrize("key, value, words", [
+    ("drop.diameter", "-1.5 mm", ["drop.diameter", "-1.5 mm", "> 0"]),
+    ("drop.diameter", "1.5 kg", ["drop.diameter", "kg", "length"]),
+    ("drop.diameter", 1.5, ["drop.diameter", "needs a unit"]),
+    ("wall.temperature", "-5 K", ["wall.temperature", "-5 K", "> 0"]),
+    ("wall.temperature", "-300 degC", ["wall.temperature", "> 0"]),
+    ("ambient.pressure", "40 bar", ["ambient.pressure", "critical pressure", "n-heptane"]),
+    ("drop.temperature", "120 degC", ["drop.temperature", "n-heptane"]),
+    ("drop.fluid", "mercury", ["drop.fluid", "mercury", "n-heptane", "water"]),
+    ("numerics.dimension", 4, ["numerics.dimension", "4", ">= 2 and <= 3"]),
+    ("numerics.kernel", "gauss", ["numerics.kernel", "wendland_c2"]),
+    ("physics.surface_tension", True, ["physics.surface_tension", "not available", "false"]),
+    ("numerics.output_interval", "5 ms", ["numerics.output_interval", "end_time"]),
+])
+def test_bad_values_are_named(key, value, words):
+    raw = raw_default()
+    section, name = key.split(".")
+    raw[section][name] = value
+    with pytest.raises(CaseError) as info:
+        validate(raw)
+    for word in words:
+        assert word in str(info.value)
+
+
+def test_unknown_and_missing_keys():
+    raw = raw_default()
+    raw["drop"]["diamter"] = "1 mm"
+    with pytest.raises(CaseError, match=r"drop: unknown key\(s\) \['diamter'\]"):
+        validate(raw)
+    raw = raw_default()
+    del raw["drop"]["velocity"]
+    with pytest.raises(CaseError, match="drop.velocity is missing"):
+        validate(raw)
+    with pytest.raises(CaseError, match="unknown top-level"):
+        validate({**raw_default(), "solver": {}})
+
+
+def test_extends_and_overrides(tmp_path):
+    child = tmp_path / "hot.yaml"
+    child.write_text(f"extends: {DEFAULT}\nname: hot\nwall:\n  temperature: 180 degC\n")
+    case = load_case(child, ["drop.velocity=2 m/s", "numerics.dimension=2"])
+    assert case.name == "hot"
+    assert case.wall.temperature == pytest.approx(453.15)
+    assert case.drop.velocity == 2.0 and case.numerics.dimension == 2
+    assert case.drop.diameter == pytest.approx(1.5e-3)      # inherited
+    with pytest.raises(CaseError, match="unknown key"):
+        load_case(child, ["drop.speed=2 m/s"])
+    with pytest.raises(CaseError, match="KEY.PATH=VALUE"):
+        load_case(child, ["drop.velocity"])
+
+
+def test_circular_extends(tmp_path):
+    (tmp_path / "a.yaml").write_text("extends: b.yaml\n")
+    (tmp_path / "b.yaml").write_text("extends: a.yaml\n")
+    with pytest.raises(CaseError, match="circular"):
+        load_case(tmp_path / "a.yaml")
+
+
+def test_resolved_case_reloads_to_the_same_values(tmp_path):
+    case = load_case(DEFAULT)
+    case.write_resolved(tmp_path / "r.yaml")
+    again = load_case(tmp_path / "r.yaml")
+    for section, values in case.values.items():
+        for key, value in values.items():
+            got = again.values[section][key]
+            assert got == (pytest.approx(value, rel=1e-9) if isinstance(value, float) else value), key

@@ -1,0 +1,80 @@
+"""Pair terms: conservation laws and operator consistency of the fused fluid loop."""
+import numpy as np
+import pytest
+from hypothesis import given, settings, strategies as st
+
+from dropwall.sph.integrator import Integrator
+from dropwall.sph.params import make_params, viscous_lattice_factor
+from dropwall.sph.state import ParticleState
+from dropwall.geometry import box_lattice
+
+
+def jittered_block(rng, dim, n_side, dx, jitter):
+    x = box_lattice(np.zeros(dim), np.full(dim, n_side * dx), dx)
+    return x + rng.uniform(-jitter, jitter, x.shape) * dx
+
+
+def rates_of(state, prm):
+    integ = Integrator(state, prm)
+    lists = integ._current_neighbours(state)
+    return integ._rates(state, state.x, state.v, state.rho, lists)
+
+
+@pytest.mark.parametrize("dim", [2, 3])
+@given(seed=st.integers(0, 2 ** 31))
+@settings(max_examples=8, deadline=None)
+def test_pair_forces_conserve_momentum_and_mass(dim, seed):
+    """Without walls and gravity every term is antisymmetric: sum m a = 0 and sum drho V = 0 is not
+    required (delta-SPH diffuses), but sum m a must vanish to round-off."""
+    rng = np.random.default_rng(seed)
+    dx = 0.01
+    x = jittered_block(rng, dim, 6, dx, 0.2)
+    n = len(x)
+    state = ParticleState(x=x, v=rng.normal(0, 0.3, x.shape), rho=1000 * (1 + rng.uniform(-0.01, 0.01, n)),
+                          m=np.full(n, 1000 * dx ** dim), ids=np.arange(n), wall_x=np.zeros((0, dim)),
+                          wall_v=np.zeros((0, dim)), wall_volume=dx ** dim)
+    prm = make_params(dim, "wendland_c2", dx, 1.3, 1000.0, 20.0, mu=1e-3, alpha=0.1, delta=0.1)
+    acc, _ = rates_of(state, prm)
+    total = (state.m[:, None] * acc).sum(axis=0)
+    scale = (state.m[:, None] * np.abs(acc)).sum()
+    assert np.abs(total).max() <= 1e-12 * scale
+
+
+@pytest.mark.parametrize("dim", [2, 3])
+def test_viscous_term_is_exact_for_a_quadratic_shear_on_the_lattice(dim):
+    """u_x = z^2 has nu * Laplacian = 2 nu; interior particles of a lattice must get exactly that."""
+    dx = 1.0e-3
+    x = box_lattice(np.zeros(dim), np.full(dim, 12 * dx), dx)
+    n = len(x)
+    rho0, mu = 1000.0, 1.0e-3
+    v = np.zeros_like(x)
+    v[:, 0] = x[:, -1] ** 2
+    state = ParticleState(x=x, v=v, rho=np.full(n, rho0), m=np.full(n, rho0 * dx ** dim), ids=np.arange(n),
+                          wall_x=np.zeros((0, dim)), wall_v=np.zeros((0, dim)), wall_volume=dx ** dim)
+    prm = make_params(dim, "wendland_c2", dx, 1.3, rho0, 1.0, mu=mu)
+    acc, _ = rates_of(state, prm)
+    centre = np.all(np.abs(state.x - 6 * dx) < 3 * dx, axis=1)
+    assert centre.sum() > 10
+    assert acc[centre, 0] == pytest.approx(np.full(centre.sum(), 2 * mu / rho0), rel=1e-9)
+
+
+def test_lattice_factor_is_close_to_one_for_wide_kernels():
+    """The correction is a discretisation effect: it tends to 1 as h/dx grows (continuum limit)."""
+    narrow = viscous_lattice_factor(0, 2, 1.3)
+    wide = viscous_lattice_factor(0, 2, 3.0)
+    assert narrow == pytest.approx(0.963, abs=1e-3)
+    assert abs(wide - 1.0) < abs(narrow - 1.0)
+
+
+def test_uniform_pressure_exerts_no_force_in_the_interior():
+    dim, dx = 2, 0.01
+    x = box_lattice(np.zeros(dim), np.full(dim, 14 * dx), dx)
+    n = len(x)
+    state = ParticleState(x=x, v=np.zeros_like(x), rho=np.full(n, 1010.0), m=np.full(n, 1010 * dx ** 2),
+                          ids=np.arange(n), wall_x=np.zeros((0, dim)), wall_v=np.zeros((0, dim)),
+                          wall_volume=dx ** 2)
+    prm = make_params(dim, "wendland_c2", dx, 1.3, 1000.0, 20.0)
+    acc, drho = rates_of(state, prm)
+    centre = np.all(np.abs(state.x - 7 * dx) < 3 * dx, axis=1)
+    assert np.abs(acc[centre]).max() < 1e-9 * 4000 / 1010 / dx
+    assert np.abs(drho).max() == 0.0

@@ -1,0 +1,78 @@
+"""A whole run: the files of the run directory, checkpoint/resume, and stopping on instability."""
+import json
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from dropwall import run as run_module
+from dropwall.run import run_case
+from dropwall.sph.integrator import Integrator
+from dropwall.sph.state import SimulationUnstable
+
+
+def test_run_directory_contents(small_2d_case, tmp_path):
+    summary = run_case(small_2d_case, tmp_path, progress=False)
+    for name in ("case.resolved.yaml", "timeseries.csv", "summary.json", "fluid.pvd", "wall.vtu",
+                 "checkpoint.npz", "spread_factor.png"):
+        assert (tmp_path / name).exists(), name
+    frame = pd.read_csv(tmp_path / "timeseries.csv")
+    for col in ("t_s", "beta", "beta_extent", "height_m", "kinetic_energy_J", "liquid_mass_kg"):
+        assert col in frame
+    for key in ("beta_max", "t_beta_max_s", "regime", "wall_time_s", "steps", "particles", "dt_limit_counts",
+                "versions"):
+        assert key in summary
+    # mass is carried by particles and never changes; the drop spreads after contact
+    assert frame["liquid_mass_kg"].nunique() == 1
+    assert summary["beta_max"] > 1.5
+    assert frame["t_s"].iloc[0] < 0 <= frame["t_s"].iloc[-1]
+    assert (frame["beta"][frame["t_s"] < 0] == 0).all()
+    assert len(list(tmp_path.glob("fluid_*.vtu"))) == 6     # the start, contact, then every 0.1 ms to 0.4 ms
+
+
+def test_resume_after_a_kill_reproduces_the_uninterrupted_run(small_2d_case, tmp_path, monkeypatch):
+    reference = run_case(small_2d_case, tmp_path / "whole", progress=False)
+    original = Integrator.step
+
+    def dying_step(self, state, t_end):
+        if state.step == 80:
+            raise KeyboardInterrupt("killed")
+        return original(self, state, t_end)
+
+    monkeypatch.setattr(Integrator, "step", dying_step)
+    with pytest.raises(KeyboardInterrupt):
+        run_case(small_2d_case, tmp_path / "killed", progress=False)
+    monkeypatch.setattr(Integrator, "step", original)
+    resumed = run_case(small_2d_case, tmp_path / "killed", resume=True, progress=False)
+    for key in ("beta_max", "t_beta_max_s", "regime", "steps", "particles", "dt_limit_counts", "beta_extent_max"):
+        assert resumed[key] == reference[key], key
+    a = pd.read_csv(tmp_path / "whole" / "timeseries.csv")
+    b = pd.read_csv(tmp_path / "killed" / "timeseries.csv")
+    assert np.array_equal(a["beta"].to_numpy(), b["beta"].to_numpy())
+
+
+def test_instability_stops_with_a_diagnosis_and_keeps_the_state(small_2d_case, tmp_path, monkeypatch):
+    original = Integrator._trial_step
+
+    def poisoned(self, state, t_end, lists):
+        out = original(self, state, t_end, lists)
+        if state.step == 60:
+            out[4][0, 0] = np.inf
+        return out
+
+    monkeypatch.setattr(Integrator, "_trial_step", poisoned)
+    with pytest.raises(SimulationUnstable, match="non-finite velocity"):
+        run_case(small_2d_case, tmp_path, progress=False)
+    summary = json.loads((tmp_path / "summary.json").read_text())
+    assert summary["status"] == "unstable"
+    assert summary["failure"]["step"] == 60 and "velocity" in summary["failure"]["cause"]
+    assert (tmp_path / "last_good.vtu").exists() and (tmp_path / "checkpoint.npz").exists()
+
+
+def test_resume_refuses_another_case(small_2d_case, tmp_path):
+    run_case(small_2d_case, tmp_path, progress=False)
+    from dropwall.case import load_case
+    from dropwall.paths import CASES
+    changed = load_case(CASES / "chandra-24C.yaml", ["numerics.dimension=2", "numerics.particles_per_diameter=10"])
+    with pytest.raises(run_module.ResumeError, match="different case"):
+        run_case(changed, tmp_path, resume=True, progress=False)
