@@ -2,8 +2,9 @@
 
 Definitions (DESIGN.md Sec. 7), for positions in the wall frame (wall plane z = 0, last axis):
 
-* contact particles: liquid particles of the main body with their centre within ``CONTACT_LAYER`` (one)
-  particle spacings of the wall;
+* contact particles: liquid particles with their centre within ``CONTACT_LAYER`` particle spacings of
+  the wall -- of every piece of liquid, not only the main body, because an under-resolved lamella tears
+  into fragments that still wet the wall (secondary droplets that land back on the wall count too);
 * ``beta`` (contact spread factor) = D/D0 with D the wetted diameter: in 3-D twice the largest
   wall-parallel distance of a contact particle from the contact patch's centroid, in 2-D the width of
   the contact patch; plus one spacing (a particle stands for dx of liquid, centre to edge dx/2 each side);
@@ -16,7 +17,7 @@ from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import connected_components
 from scipy.spatial import cKDTree
 
-CONTACT_LAYER = 1.0
+CONTACT_LAYER = 1.5
 LINK_LENGTH = 1.5
 MIN_DROPLET_PARTICLES = 4   # smaller clusters are counted as stray particles, not droplets
 
@@ -47,16 +48,15 @@ def impact_diagnostics(x, v, m, dx, d0):
     dim = x.shape[1]
     labels, main, counts = droplet_labels(x, dx)
     body = x[labels == main]
-    contact = body[body[:, -1] < CONTACT_LAYER * dx]
-    detached = [c for c in range(len(counts)) if c != main and counts[c] >= MIN_DROPLET_PARTICLES]
     all_contact = x[:, -1] < CONTACT_LAYER * dx
+    detached = [c for c in range(len(counts)) if c != main and counts[c] >= MIN_DROPLET_PARTICLES]
     return {
-        "beta": _lateral_diameter(contact, dim, dx) / d0,
+        "beta": _lateral_diameter(x[all_contact], dim, dx) / d0,
         "beta_extent": _lateral_diameter(body, dim, dx) / d0,
         "height_m": float(body[:, -1].max() + 0.5 * dx),
         "kinetic_energy_J": float(0.5 * np.sum(m * np.einsum("ij,ij->i", v, v))),
         "liquid_mass_kg": float(m.sum()),
-        "main_body_in_contact": bool(contact.shape[0] > 0),
+        "main_body_in_contact": bool(np.any(body[:, -1] < CONTACT_LAYER * dx)),
         "droplets_detached": len(detached),
         "droplets_off_wall": sum(1 for c in detached if not np.any(all_contact[labels == c])),
     }

@@ -20,8 +20,8 @@ from .walls import extrapolate_wall_state
 from .kernels import SUPPORT_RADIUS
 
 SKIN = 0.3  # neighbour-list margin beyond the kernel support, in units of h
-REBUILD_AFTER = 0.05  # rebuild the lists once a particle has moved this far (units of h) since the last build;
-# a step that carries a particle beyond SKIN/2 from its build position is redone with fresh lists
+LOOKAHEAD = 1.5  # rebuild when the farthest move since the build plus this many of the last step's largest
+# moves would pass SKIN/2; a step that still carries a particle beyond SKIN/2 is redone with fresh lists
 DT_COLLAPSE_FRACTION = 1e-3  # dt below this fraction of the first step means the run has broken down
 
 
@@ -51,6 +51,7 @@ class Integrator:
         self.limit_counts = {}
         self._lists = None
         self._x_built = None
+        self._last_move = 0.0
         if state.n_wall:
             self.wall_lower = state.wall_x.min(axis=0)
             self.wall_upper = state.wall_x.max(axis=0)
@@ -62,8 +63,8 @@ class Integrator:
         self._lists = None
 
     def _current_neighbours(self, state):
-        """Verlet-list reuse: rebuild only when some particle has moved more than REBUILD_AFTER * h."""
-        if self._lists is None or self._moved(state.x) > REBUILD_AFTER * self.prm.h:
+        """Verlet-list reuse: rebuild only when the next step could carry a particle beyond half the skin."""
+        if self._lists is None or (self._moved(state.x) + LOOKAHEAD * self._last_move > 0.5 * SKIN * self.prm.h):
             self._lists = self._neighbours(state)
             self._x_built = state.x.copy()
         return self._lists
@@ -138,6 +139,7 @@ class Integrator:
                 f"a particle moved {reach:.3e} m in one step, more than half the neighbour skin "
                 f"({0.5 * SKIN * self.prm.h:.3e} m): the time step no longer resolves its motion")
         self._check_new_state(state, x_new, v_new, rho_new)
+        self._last_move = max_norm(x_new - state.x)
         self._wrap(x_new)
         state.x, state.v, state.rho = x_new, v_new, rho_new
         state.t += dt

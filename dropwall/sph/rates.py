@@ -34,10 +34,10 @@ def density_diffusion_term(delta, h, c0, rho_a, rho_b, rho_hydro_ab, V_b, r2_fab
 
 
 @njit(cache=True, inline="always")
-def pressure_term(m_b, p_a, rho_a, p_b, rho_b, fab):
+def pressure_term(m_b, p_rho2_a, p_rho2_b, fab):
     """Symmetric pressure gradient, -m_b (p_a/rho_a^2 + p_b/rho_b^2) grad_a W_ab; returns the scalar
     multiplying x_ab (Monaghan 1992, ARA&A 30:543, Eq. (3.3)). Conserves linear momentum pairwise."""
-    return -m_b * (p_a / (rho_a * rho_a) + p_b / (rho_b * rho_b)) * fab
+    return -m_b * (p_rho2_a + p_rho2_b) * fab
 
 
 @njit(cache=True, inline="always")
@@ -64,12 +64,25 @@ def artificial_viscosity_term(m_b, alpha, beta, h, c0, rho_a, rho_b, vab_dot_xab
 
 
 @njit(cache=True, inline="always")
-def _gravity(prm, d):
-    if d == 0:
-        return prm.gx
-    if d == 1:
-        return prm.gy
-    return prm.gz
+def _pair(prm, fluid_pair, a_rho, a_p_rho2, b_m, b_rho, b_p_rho2, r2, xab_dot_vab, xab_dot_vcont, g_dot_xab):
+    """All terms of one pair: (scalar along x_ab, scalar along v_ab, d rho_a/dt contribution)."""
+    h = prm.h
+    r = math.sqrt(r2)
+    fab = kernel_dwdq(prm.kernel, r / h, prm.kernel_norm) / (h * r)
+    r2_fab = r2 * fab
+    r2_eps = r2 + LAPLACIAN_EPS * h * h
+    drho = continuity_term(b_m, xab_dot_vcont, fab)
+    if prm.delta > 0.0 and fluid_pair:
+        drho += density_diffusion_term(prm.delta, h, prm.c0, a_rho, b_rho, prm.rho0 * g_dot_xab / (prm.c0 * prm.c0),
+                                       b_m / b_rho, r2_fab, r2_eps)
+    along_x = pressure_term(b_m, a_p_rho2, b_p_rho2, fab)
+    if prm.alpha_av > 0.0:
+        along_x += artificial_viscosity_term(b_m, prm.alpha_av, prm.beta_av, h, prm.c0, a_rho, b_rho,
+                                             xab_dot_vab, r2_eps, fab)
+    along_v = 0.0
+    if prm.mu > 0.0:
+        along_v = prm.visc_lattice * laminar_viscosity_term(b_m, prm.mu, prm.mu, a_rho, b_rho, r2_fab, r2_eps)
+    return along_x, along_v, drho
 
 
 @njit(parallel=True, cache=True)
@@ -79,62 +92,65 @@ def fluid_rates(x, v, rho, p, m, xw, vw, vw_noslip, rhow, pw, mw, ff_start, ff, 
 
     Fluid-wall pairs follow Adami, Hu & Adams 2012 (J. Comput. Phys. 231:7057): the wall's extrapolated
     pressure ``pw`` and density ``rhow`` enter the pressure term, its real velocity ``vw`` the continuity
-    equation, and the mirrored velocity ``vw_noslip`` the viscous terms (no-slip).
+    equation, and the mirrored velocity ``vw_noslip`` the viscous terms (no-slip). Pairs from the
+    neighbour skin beyond the kernel support are skipped before any work.
     """
     n = x.shape[0]
     dim = prm.dim
-    h = prm.h
-    eps = LAPLACIAN_EPS * h * h
+    reach2 = (2.0 * prm.h) ** 2
+    g = np.array([prm.gx, prm.gy, prm.gz])
+    p_rho2 = p / (rho * rho)
+    pw_rho2 = pw / (rhow * rhow)
     for a in prange(n):
-        xab = np.zeros(3)
-        vab = np.zeros(3)
-        force = np.zeros(3)
-        drho_a = 0.0
-        for k in range(ff_start[a], ff_start[a + 1] + fw_start[a + 1] - fw_start[a]):
-            wall = k >= ff_start[a + 1]
-            b = fw[fw_start[a] + k - ff_start[a + 1]] if wall else ff[k]
-            r2 = 0.0
-            vab_dot_xab = 0.0
-            g_dot_xab = 0.0
-            for d in range(dim):
-                if wall:
-                    xab[d] = x[a, d] - xw[b, d]
-                    vab[d] = v[a, d] - vw_noslip[b, d]
-                    vab_dot_xab += xab[d] * (v[a, d] - vw[b, d])
-                else:
-                    xab[d] = minimum_image(x[a, d] - x[b, d], box[d])
-                    vab[d] = v[a, d] - v[b, d]
-                    vab_dot_xab += xab[d] * vab[d]
-                r2 += xab[d] * xab[d]
-                g_dot_xab += _gravity(prm, d) * xab[d]
-            r = math.sqrt(r2)
-            q = r / h
-            if q >= 2.0 or r2 == 0.0:
-                continue
-            fab = kernel_dwdq(prm.kernel, q, prm.kernel_norm) / (h * r)
-            r2_fab = r2 * fab
-            r2_eps = r2 + eps
-            m_b = mw[b] if wall else m[b]
-            rho_b = rhow[b] if wall else rho[b]
-            p_b = pw[b] if wall else p[b]
-            drho_a += continuity_term(m_b, vab_dot_xab, fab)
-            if prm.delta > 0.0 and not wall:
-                drho_a += density_diffusion_term(prm.delta, h, prm.c0, rho[a], rho_b,
-                                                 prm.rho0 * g_dot_xab / (prm.c0 * prm.c0),
-                                                 m_b / rho_b, r2_fab, r2_eps)
-            along_x = pressure_term(m_b, p[a], rho[a], p_b, rho_b, fab)
-            if prm.alpha_av > 0.0:
-                vdx_visc = 0.0
-                for d in range(dim):
-                    vdx_visc += vab[d] * xab[d]
-                along_x += artificial_viscosity_term(m_b, prm.alpha_av, prm.beta_av, h, prm.c0, rho[a], rho_b,
-                                                     vdx_visc, r2_eps, fab)
-            along_v = 0.0
-            if prm.mu > 0.0:
-                along_v = prm.visc_lattice * laminar_viscosity_term(m_b, prm.mu, prm.mu, rho[a], rho_b, r2_fab,
-                                                                    r2_eps)
-            for d in range(dim):
-                force[d] += along_x * xab[d] + along_v * vab[d]
+        xa = np.zeros(3)
+        va = np.zeros(3)
         for d in range(dim):
-            acc[a, d] = force[d] + _gravity(prm, d)
+            xa[d] = x[a, d]
+            va[d] = v[a, d]
+        f0 = 0.0
+        f1 = 0.0
+        f2 = 0.0
+        drho_a = 0.0
+        for k in range(ff_start[a], ff_start[a + 1]):
+            b = ff[k]
+            d0 = minimum_image(xa[0] - x[b, 0], box[0])
+            d1 = minimum_image(xa[1] - x[b, 1], box[1])
+            d2 = minimum_image(xa[2] - x[b, 2], box[2]) if dim == 3 else 0.0
+            r2 = d0 * d0 + d1 * d1 + d2 * d2
+            if r2 >= reach2 or r2 == 0.0:
+                continue
+            u0 = va[0] - v[b, 0]
+            u1 = va[1] - v[b, 1]
+            u2 = va[2] - v[b, 2] if dim == 3 else 0.0
+            xv = d0 * u0 + d1 * u1 + d2 * u2
+            ax, av, dr = _pair(prm, True, rho[a], p_rho2[a], m[b], rho[b], p_rho2[b], r2, xv, xv,
+                               g[0] * d0 + g[1] * d1 + g[2] * d2)
+            f0 += ax * d0 + av * u0
+            f1 += ax * d1 + av * u1
+            f2 += ax * d2 + av * u2
+            drho_a += dr
+        for k in range(fw_start[a], fw_start[a + 1]):
+            b = fw[k]
+            d0 = xa[0] - xw[b, 0]
+            d1 = xa[1] - xw[b, 1]
+            d2 = xa[2] - xw[b, 2] if dim == 3 else 0.0
+            r2 = d0 * d0 + d1 * d1 + d2 * d2
+            if r2 >= reach2 or r2 == 0.0:
+                continue
+            u0 = va[0] - vw_noslip[b, 0]
+            u1 = va[1] - vw_noslip[b, 1]
+            u2 = va[2] - vw_noslip[b, 2] if dim == 3 else 0.0
+            xv_cont = d0 * (va[0] - vw[b, 0]) + d1 * (va[1] - vw[b, 1])
+            if dim == 3:
+                xv_cont += d2 * (va[2] - vw[b, 2])
+            ax, av, dr = _pair(prm, False, rho[a], p_rho2[a], mw[b], rhow[b], pw_rho2[b], r2,
+                               d0 * u0 + d1 * u1 + d2 * u2, xv_cont, 0.0)
+            f0 += ax * d0 + av * u0
+            f1 += ax * d1 + av * u1
+            f2 += ax * d2 + av * u2
+            drho_a += dr
+        acc[a, 0] = f0 + g[0]
+        acc[a, 1] = f1 + g[1]
+        if dim == 3:
+            acc[a, 2] = f2 + g[2]
         drho[a] = drho_a

@@ -7,8 +7,10 @@ Lind et al. 2012):
 
 (C = 4 corresponds to CFL Ma (2h)^2 in Sun et al.). Near a free surface only the tangential part is
 applied (Lind et al. 2012, J. Comput. Phys. 231:1499, Sec. 3.3): a particle whose kernel sum
-sum_b V_b W_ab (walls included) is below ``SURFACE_KERNEL_SUM`` has the component along the local
-surface normal removed, so the surface is not pushed outward. The step is capped at 0.1 dx.
+sum_b V_b W_ab (walls included) is below ``NEAR_SURFACE_KERNEL_SUM`` has the component along the local
+surface normal removed, so the surface is not pushed outward; a particle on the surface itself (kernel
+sum below ``SURFACE_KERNEL_SUM``) is not shifted (Sun et al. 2017, Sec. 3.2). The step is capped at
+``MAX_SHIFT_OVER_DX`` dx.
 """
 import math
 
@@ -18,10 +20,29 @@ from numba import njit, prange
 from .kernels import kernel_dwdq, kernel_value
 from .neighbours import minimum_image
 
-SURFACE_KERNEL_SUM = 0.9
+NEAR_SURFACE_KERNEL_SUM = 0.9
+SURFACE_KERNEL_SUM = 0.75
 ANTI_CLUMP_R = 0.2
 ANTI_CLUMP_N = 4
-MAX_SHIFT_OVER_DX = 0.1
+MAX_SHIFT_OVER_DX = 0.05
+
+
+@njit(cache=True, inline="always")
+def _accumulate(prm, w_dx, vol, d0, d1, d2, grad, ksum):
+    """Add one neighbour's share to the anti-clumping gradient grad[0:3], the plain concentration
+    gradient grad[3:6]; returns the updated kernel sum."""
+    h = prm.h
+    r = math.sqrt(d0 * d0 + d1 * d1 + d2 * d2)
+    wab = kernel_value(prm.kernel, r / h, prm.kernel_norm)
+    fab = vol * kernel_dwdq(prm.kernel, r / h, prm.kernel_norm) / (h * r)
+    clump = 1.0 + ANTI_CLUMP_R * (wab / w_dx) ** ANTI_CLUMP_N
+    grad[0] += clump * fab * d0
+    grad[1] += clump * fab * d1
+    grad[2] += clump * fab * d2
+    grad[3] += fab * d0
+    grad[4] += fab * d1
+    grad[5] += fab * d2
+    return ksum + vol * wab
 
 
 @njit(parallel=True, cache=True)
@@ -29,53 +50,40 @@ def shift_positions(x, m, rho, xw, mw, rhow, ff_start, ff, fw_start, fw, box, pr
     """Move fluid positions ``x`` in place by the shifting displacement; returns the largest shift (m)."""
     n = x.shape[0]
     dim = prm.dim
-    h = prm.h
-    w_dx = kernel_value(prm.kernel, prm.dx / h, prm.kernel_norm)
-    coeff = prm.shift * h * speed_max * dt
-    shift = np.zeros((n, dim))
+    reach2 = (2.0 * prm.h) ** 2
+    w_dx = kernel_value(prm.kernel, prm.dx / prm.h, prm.kernel_norm)
+    coeff = prm.shift * prm.h * speed_max * dt
+    cap = MAX_SHIFT_OVER_DX * prm.dx
+    shift = np.zeros((n, 3))
     for a in prange(n):
-        grad = np.zeros(3)
-        grad_c = np.zeros(3)
-        ksum = 0.0
-        for k in range(ff_start[a], ff_start[a + 1] + fw_start[a + 1] - fw_start[a]):
-            wall = k >= ff_start[a + 1]
-            b = fw[fw_start[a] + k - ff_start[a + 1]] if wall else ff[k]
-            vol = mw[b] / rhow[b] if wall else m[b] / rho[b]
-            r2 = 0.0
-            xab = np.zeros(3)
-            for d in range(dim):
-                xab[d] = (x[a, d] - xw[b, d]) if wall else minimum_image(x[a, d] - x[b, d], box[d])
-                r2 += xab[d] * xab[d]
-            r = math.sqrt(r2)
-            if r == 0.0 or r >= 2.0 * h:
-                continue
-            wab = kernel_value(prm.kernel, r / h, prm.kernel_norm)
-            fab = kernel_dwdq(prm.kernel, r / h, prm.kernel_norm) / (h * r)
-            ksum += vol * wab
-            clump = 1.0 + ANTI_CLUMP_R * (wab / w_dx) ** ANTI_CLUMP_N
-            for d in range(dim):
-                grad[d] += clump * vol * fab * xab[d]
-                grad_c[d] += vol * fab * xab[d]
-        ksum += m[a] / rho[a] * kernel_value(prm.kernel, 0.0, prm.kernel_norm)
+        grad = np.zeros(6)
+        ksum = m[a] / rho[a] * kernel_value(prm.kernel, 0.0, prm.kernel_norm)
+        for k in range(ff_start[a], ff_start[a + 1]):
+            b = ff[k]
+            d0 = minimum_image(x[a, 0] - x[b, 0], box[0])
+            d1 = minimum_image(x[a, 1] - x[b, 1], box[1])
+            d2 = minimum_image(x[a, 2] - x[b, 2], box[2]) if dim == 3 else 0.0
+            if 0.0 < d0 * d0 + d1 * d1 + d2 * d2 < reach2:
+                ksum = _accumulate(prm, w_dx, m[b] / rho[b], d0, d1, d2, grad, ksum)
+        for k in range(fw_start[a], fw_start[a + 1]):
+            b = fw[k]
+            d0 = x[a, 0] - xw[b, 0]
+            d1 = x[a, 1] - xw[b, 1]
+            d2 = x[a, 2] - xw[b, 2] if dim == 3 else 0.0
+            if 0.0 < d0 * d0 + d1 * d1 + d2 * d2 < reach2:
+                ksum = _accumulate(prm, w_dx, mw[b] / rhow[b], d0, d1, d2, grad, ksum)
         if ksum < SURFACE_KERNEL_SUM:
-            norm2 = 0.0
-            for d in range(dim):
-                norm2 += grad_c[d] * grad_c[d]
+            continue
+        if ksum < NEAR_SURFACE_KERNEL_SUM:
+            norm2 = grad[3] * grad[3] + grad[4] * grad[4] + grad[5] * grad[5]
             if norm2 > 0.0:
-                along = 0.0
-                for d in range(dim):
-                    along += grad[d] * grad_c[d]
-                for d in range(dim):
-                    grad[d] -= along / norm2 * grad_c[d]
-        size = 0.0
+                along = (grad[0] * grad[3] + grad[1] * grad[4] + grad[2] * grad[5]) / norm2
+                for d in range(3):
+                    grad[d] -= along * grad[3 + d]
+        size = coeff * math.sqrt(grad[0] * grad[0] + grad[1] * grad[1] + grad[2] * grad[2])
+        scale = -coeff * (cap / size if size > cap else 1.0)
         for d in range(dim):
-            shift[a, d] = -coeff * grad[d]
-            size += shift[a, d] * shift[a, d]
-        size = math.sqrt(size)
-        cap = MAX_SHIFT_OVER_DX * prm.dx
-        if size > cap:
-            for d in range(dim):
-                shift[a, d] *= cap / size
+            shift[a, d] = scale * grad[d]
     largest = 0.0
     for a in range(n):
         s2 = 0.0
