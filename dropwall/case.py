@@ -75,7 +75,7 @@ SCHEMA = {
         "density_diffusion": Field("float", 0.1, low=0.0, high=1.0, help="delta-SPH delta"),
         "shifting": Field("float", 4.0, low=0.0, high=20.0, help="particle-shifting coefficient C (0 = off)"),
         "cfl": Field("float", 0.25, low=0.01, high=0.5, low_open=True, help="acoustic CFL number"),
-        "domain_radius": Field("float", 3.0, low=1.0, high=20.0, help="wall half-width / D0"),
+        "domain_radius": Field("float", 4.5, low=1.0, high=20.0, help="wall half-width / D0"),
         "end_time": Field("time", "4 ms", low=0.0, low_open=True, help="simulated time after contact"),
         "output_interval": Field("time", "0.5 ms", low=0.0, low_open=True, help="snapshot and checkpoint interval"),
         "sample_interval": Field("time", "0.02 ms", low=0.0, low_open=True, help="time-series interval"),

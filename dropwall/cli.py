@@ -69,7 +69,7 @@ def _validate(args):
     result = REGISTRY[args.name].run(quick=args.quick)
     print(json.dumps({k: result[k] for k in ("name", "metric", "value", "reference", "error", "error_kind",
                                              "passed", "wall_time_s")}, indent=2))
-    return 0 if result["passed"] else 1
+    return 1 if result["passed"] is False else 0    # None: no criterion set for this validation yet
 
 
 if __name__ == "__main__":

@@ -72,8 +72,9 @@ def impact_scene(case):
     state = ParticleState(x=x, v=np.tile(velocity, (n, 1)), rho=np.full(n, liquid.rho), m=mass,
                           ids=np.arange(n), wall_x=wall_x, wall_v=np.zeros_like(wall_x), wall_volume=dx ** dim)
     contact_time = gap / (u0 * math.cos(alpha))
-    lower = np.full(dim, -np.inf)
-    lower[-1] = -0.5 * dx
+    lower = np.full(dim, -half_width)
+    upper = np.full(dim, half_width)
+    lower[-1], upper[-1] = -0.5 * dx, np.inf
     notes = ["surface tension is off: spreading is not limited by capillarity (it arrives with the "
              "multiphase/surface-tension issue)"]
     if abs(wall.temperature - drop.temperature) > 1e-9:
@@ -83,7 +84,8 @@ def impact_scene(case):
         notes.append("planar 2-D: a cylinder of liquid, not a round drop; use 3-D for comparisons with experiments")
     return Scene(state=state, prm=prm, coeffs=StepCoefficients(cfl=num.cfl), diameter=d0, speed=u0, dx=dx,
                  contact_time=contact_time, end_time=contact_time + num.end_time,
-                 containment=(lower, np.full(dim, np.inf)),
-                 containment_hint=(f"The wall spans +-{half_width:.4g} m ({num.domain_radius:g} D0): liquid that "
-                                   "reaches its edge falls off; raise numerics.domain_radius if so."),
+                 containment=(lower, upper),
+                 containment_hint=(f"The wall spans +-{half_width:.4g} m ({num.domain_radius:g} D0) and liquid "
+                                   "beyond its edge is lost: raise numerics.domain_radius if the liquid spread "
+                                   "that far, otherwise it went through the wall."),
                  liquid=liquid, notes=notes)

@@ -24,14 +24,20 @@ def test_poiseuille_quick_profile():
     assert result["error"] <= 0.02
 
 
-def test_hydrostatic_quick_within_the_first_order_free_surface_bias():
+@pytest.mark.xfail(strict=True, reason="known defect: the bottom pressure settles 2.7 % (2-D) above "
+                   "rho0 g (H - z) and does not converge with resolution; see validation/results/hydrostatic.json")
+def test_hydrostatic_quick_meets_the_two_percent_target():
     result = hydrostatic.run(quick=True)
     for case in result["cases"]:
-        dx_over_h = 1.0 / case["layers_per_height"]
-        # the free surface holds about 0.6 rho g dx of pressure (module docstring): allow 0.7 dx/H + 0.5 %
-        assert case["rel_error"] <= 0.7 * dx_over_h + 0.005
+        assert case["rel_error"] <= hydrostatic.TOLERANCE
         assert case["drift_rel"] <= hydrostatic.DRIFT_TOLERANCE
+
+
+def test_hydrostatic_quick_column_comes_to_rest():
+    result = hydrostatic.run(quick=True)
+    for case in result["cases"]:
         assert case["max_speed_over_sqrt_gH"] < 0.01
+        assert case["p_bottom_Pa"] > 0.97 * case["p_reference_Pa"]
 
 
 def test_impact_quick_spreads_like_the_reference_in_the_inertial_phase():

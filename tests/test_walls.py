@@ -68,7 +68,7 @@ def test_leak_through_the_wall_is_diagnosed():
     state.x[0, -1] = -0.49e-3
     state.v[0, -1] = -5.0
     lower = np.array([-np.inf, -0.5e-3])
-    with pytest.raises(SimulationUnstable, match="leaked through a wall"):
+    with pytest.raises(SimulationUnstable, match="left the wall-bounded region"):
         Integrator(state, prm, containment=(lower, np.array([np.inf, np.inf]))).step(state, 1.0)
 
 

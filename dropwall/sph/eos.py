@@ -23,6 +23,14 @@ def pressure(eos, rho, rho0, c0, gamma, p_back):
 
 
 @njit(cache=True)
+def sound_speed_squared(eos, rho, rho0, c0, gamma):
+    """dp/drho (m^2/s^2) at density ``rho``: c0^2 (rho/rho0)^(gamma-1) for Tait, c0^2 for linear."""
+    if eos == TAIT:
+        return c0 * c0 * (rho / rho0) ** (gamma - 1.0)
+    return c0 * c0
+
+
+@njit(cache=True)
 def density(eos, p, rho0, c0, gamma, p_back):
     """Density (kg/m^3) at pressure ``p`` (Pa): the inverse of :func:`pressure`.
 

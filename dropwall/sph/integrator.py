@@ -201,6 +201,6 @@ class Integrator:
             if out.any():
                 i = int(np.flatnonzero(out)[0])
                 raise SimulationUnstable(
-                    "particles leaked through a wall", state.step, state.t,
+                    "liquid left the wall-bounded region", state.step, state.t,
                     f"{int(out.sum())} fluid particle(s) left the wall-bounded region, e.g. id {int(state.ids[i])} "
                     f"at {np.array2string(x[i], precision=4)} m. {self.containment_hint}".strip())

@@ -9,6 +9,7 @@ import math
 import numpy as np
 from numba import njit, prange
 
+from .eos import sound_speed_squared
 from .kernels import kernel_dwdq
 from .neighbours import minimum_image
 from .params import LAPLACIAN_EPS
@@ -28,7 +29,9 @@ def density_diffusion_term(delta, h, c0, rho_a, rho_b, rho_hydro_ab, V_b, r2_fab
 
         d rho_a/dt += 2 delta h c0 V_b [(rho_a - rho_b) - rho_hydro_ab] (x_ab . grad_a W_ab) / (r^2 + eps)
 
-    ``rho_hydro_ab`` = rho0 g . x_ab / c0^2 is the hydrostatic density difference (linear in g z / c0^2).
+    ``rho_hydro_ab`` = rho_a g . x_ab / c_a^2 is the hydrostatic density difference over x_ab, with the
+    local sound speed c_a^2 = dp/drho at rho_a (for Tait c0^2 (rho_a/rho0)^(gamma-1)), so that a resting
+    column, whose density gradient is rho g / c^2, feels no diffusion at all.
     """
     return 2.0 * delta * h * c0 * V_b * ((rho_a - rho_b) - rho_hydro_ab) * r2_fab / r2_eps
 
@@ -64,8 +67,10 @@ def artificial_viscosity_term(m_b, alpha, beta, h, c0, rho_a, rho_b, vab_dot_xab
 
 
 @njit(cache=True, inline="always")
-def _pair(prm, fluid_pair, a_rho, a_p_rho2, b_m, b_rho, b_p_rho2, r2, xab_dot_vab, xab_dot_vcont, g_dot_xab):
-    """All terms of one pair: (scalar along x_ab, scalar along v_ab, d rho_a/dt contribution)."""
+def _pair(prm, fluid_pair, a_rho, a_p_rho2, a_hydro, b_m, b_rho, b_p_rho2, r2, xab_dot_vab, xab_dot_vcont,
+          g_dot_xab):
+    """All terms of one pair: (scalar along x_ab, scalar along v_ab, d rho_a/dt contribution).
+    ``a_hydro`` = rho_a / c_a^2 (s^2/m^2 kg/m^3) turns g . x_ab into the hydrostatic density difference."""
     h = prm.h
     r = math.sqrt(r2)
     fab = kernel_dwdq(prm.kernel, r / h, prm.kernel_norm) / (h * r)
@@ -73,8 +78,8 @@ def _pair(prm, fluid_pair, a_rho, a_p_rho2, b_m, b_rho, b_p_rho2, r2, xab_dot_va
     r2_eps = r2 + LAPLACIAN_EPS * h * h
     drho = continuity_term(b_m, xab_dot_vcont, fab)
     if prm.delta > 0.0 and fluid_pair:
-        drho += density_diffusion_term(prm.delta, h, prm.c0, a_rho, b_rho, prm.rho0 * g_dot_xab / (prm.c0 * prm.c0),
-                                       b_m / b_rho, r2_fab, r2_eps)
+        drho += density_diffusion_term(prm.delta, h, prm.c0, a_rho, b_rho, a_hydro * g_dot_xab, b_m / b_rho,
+                                       r2_fab, r2_eps)
     along_x = pressure_term(b_m, a_p_rho2, b_p_rho2, fab)
     if prm.alpha_av > 0.0:
         along_x += artificial_viscosity_term(b_m, prm.alpha_av, prm.beta_av, h, prm.c0, a_rho, b_rho,
@@ -111,6 +116,7 @@ def fluid_rates(x, v, rho, p, m, xw, vw, vw_noslip, rhow, pw, mw, ff_start, ff, 
         f1 = 0.0
         f2 = 0.0
         drho_a = 0.0
+        a_hydro = rho[a] / sound_speed_squared(prm.eos, rho[a], prm.rho0, prm.c0, prm.gamma)
         for k in range(ff_start[a], ff_start[a + 1]):
             b = ff[k]
             d0 = minimum_image(xa[0] - x[b, 0], box[0])
@@ -123,7 +129,7 @@ def fluid_rates(x, v, rho, p, m, xw, vw, vw_noslip, rhow, pw, mw, ff_start, ff, 
             u1 = va[1] - v[b, 1]
             u2 = va[2] - v[b, 2] if dim == 3 else 0.0
             xv = d0 * u0 + d1 * u1 + d2 * u2
-            ax, av, dr = _pair(prm, True, rho[a], p_rho2[a], m[b], rho[b], p_rho2[b], r2, xv, xv,
+            ax, av, dr = _pair(prm, True, rho[a], p_rho2[a], a_hydro, m[b], rho[b], p_rho2[b], r2, xv, xv,
                                g[0] * d0 + g[1] * d1 + g[2] * d2)
             f0 += ax * d0 + av * u0
             f1 += ax * d1 + av * u1
@@ -143,7 +149,7 @@ def fluid_rates(x, v, rho, p, m, xw, vw, vw_noslip, rhow, pw, mw, ff_start, ff, 
             xv_cont = d0 * (va[0] - vw[b, 0]) + d1 * (va[1] - vw[b, 1])
             if dim == 3:
                 xv_cont += d2 * (va[2] - vw[b, 2])
-            ax, av, dr = _pair(prm, False, rho[a], p_rho2[a], mw[b], rhow[b], pw_rho2[b], r2,
+            ax, av, dr = _pair(prm, False, rho[a], p_rho2[a], a_hydro, mw[b], rhow[b], pw_rho2[b], r2,
                                d0 * u0 + d1 * u1 + d2 * u2, xv_cont, 0.0)
             f0 += ax * d0 + av * u0
             f1 += ax * d1 + av * u1

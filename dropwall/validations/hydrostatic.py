@@ -5,10 +5,10 @@ hydrostatic density of the Tait EOS and runs for ``SETTLE_TIMES`` x sqrt(H/g). T
 bottom fluid layer (z < dx), averaged over the last quarter of the run, is compared with
 rho0 g (H - z) at the layer's mean height; drift is the change of that pressure between the second
 and the last quarter. Walls: Adami et al. 2012 dummy particles on the bottom and the four sides.
-Tolerance 2 % (the issue's). Known first-order bias: the kernel-truncated free surface holds its top
-layer at a pressure of about 0.6 rho0 g dx, so the measured pressure sits about 0.6 dx/H above the
-reference (2.9 % at 20 layers, 1.5 % at 40); the reference also neglects the 0.5 % compression of
-the column (g H / c0^2 with c0 = 10 sqrt(2 g H)), a 0.25 % effect.
+Tolerance 2 % (the issue's). The reference neglects the 0.5 % compression of the column
+(g H / c0^2 with c0 = 10 sqrt(2 g H)), a 0.25 % effect. KNOWN DEFECT: the measured pressure creeps up
+while the column is at rest and settles 2.7 % (2-D, 20 and 40 layers) and 1.4 % (3-D, 30 layers) above
+the reference; it does not converge with resolution, so it is not the free-surface truncation alone.
 """
 import math
 
