@@ -42,7 +42,6 @@ def flat_wall(half_width, dx, dim, layers):
 def tank_walls(inner_lower, inner_upper, dx, layers, open_top=True):
     """Dummy particles surrounding the box [inner_lower, inner_upper] on every side (top left open)."""
     inner_lower, inner_upper = np.asarray(inner_lower, float), np.asarray(inner_upper, float)
-    dim = len(inner_lower)
     outer_lower = inner_lower - layers * dx
     outer_upper = inner_upper + layers * dx
     if open_top:
