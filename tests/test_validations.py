@@ -24,8 +24,8 @@ def test_poiseuille_quick_profile():
     assert result["error"] <= 0.02
 
 
-@pytest.mark.xfail(strict=True, reason="known defect: the bottom pressure settles 2.7 % (2-D) above "
-                   "rho0 g (H - z) and does not converge with resolution; see validation/results/hydrostatic.json")
+@pytest.mark.xfail(strict=True, reason="known defect: the pressure settles 2.7 % (2-D) above rho0 g (H - z): "
+                   "the kernel-gradient lattice moment is 0.974 at h = 1.3 dx (hydrostatic.py docstring)")
 def test_hydrostatic_quick_meets_the_two_percent_target():
     result = hydrostatic.run(quick=True)
     for case in result["cases"]:
