@@ -6,6 +6,8 @@ import pandas as pd
 import pytest
 
 from dropwall import run as run_module
+from dropwall.case import load_case
+from dropwall.paths import CASES
 from dropwall.run import run_case
 from dropwall.sph.integrator import Integrator
 from dropwall.sph.state import SimulationUnstable
@@ -71,8 +73,6 @@ def test_instability_stops_with_a_diagnosis_and_keeps_the_state(small_2d_case, t
 
 def test_resume_refuses_another_case(small_2d_case, tmp_path):
     run_case(small_2d_case, tmp_path, progress=False)
-    from dropwall.case import load_case
-    from dropwall.paths import CASES
     changed = load_case(CASES / "chandra-24C.yaml", ["numerics.dimension=2", "numerics.particles_per_diameter=10"])
     with pytest.raises(run_module.ResumeError, match="different case"):
         run_case(changed, tmp_path, resume=True, progress=False)

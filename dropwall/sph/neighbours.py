@@ -90,6 +90,16 @@ def minimum_image(dx, box_d):
     return dx
 
 
+@njit(cache=True, inline="always")
+def separation(xa, xs, b, box, dim):
+    """(x_a - x_b) as three components (m), minimum image on periodic axes; 0 beyond ``dim``.
+    ``xa`` holds particle a's coordinates, ``xs[b]`` the neighbour's; a zero ``box`` means no wrap."""
+    d0 = minimum_image(xa[0] - xs[b, 0], box[0])
+    d1 = minimum_image(xa[1] - xs[b, 1], box[1])
+    d2 = minimum_image(xa[2] - xs[b, 2], box[2]) if dim == 3 else 0.0
+    return d0, d1, d2
+
+
 @njit(cache=True)
 def _scan_cells(xt, i, xs, start, order, dim, origin, cell_size, ncell, box, radius2, skip_self, out, n_out):
     """Visit the 3^dim cells around target ``i``; write source indices within the radius into ``out`` from

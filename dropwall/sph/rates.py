@@ -11,7 +11,7 @@ from numba import njit, prange
 
 from .eos import sound_speed_squared
 from .kernels import kernel_dwdq
-from .neighbours import minimum_image
+from .neighbours import separation
 from .params import LAPLACIAN_EPS
 
 
@@ -104,6 +104,7 @@ def fluid_rates(x, v, rho, p, m, xw, vw, vw_noslip, rhow, pw, mw, ff_start, ff, 
     dim = prm.dim
     reach2 = (2.0 * prm.h) ** 2
     g = np.array([prm.gx, prm.gy, prm.gz])
+    no_wrap = np.zeros(3)
     p_rho2 = p / (rho * rho)
     pw_rho2 = pw / (rhow * rhow)
     for a in prange(n):
@@ -119,15 +120,11 @@ def fluid_rates(x, v, rho, p, m, xw, vw, vw_noslip, rhow, pw, mw, ff_start, ff, 
         a_hydro = rho[a] / sound_speed_squared(prm.eos, rho[a], prm.rho0, prm.c0, prm.gamma)
         for k in range(ff_start[a], ff_start[a + 1]):
             b = ff[k]
-            d0 = minimum_image(xa[0] - x[b, 0], box[0])
-            d1 = minimum_image(xa[1] - x[b, 1], box[1])
-            d2 = minimum_image(xa[2] - x[b, 2], box[2]) if dim == 3 else 0.0
+            d0, d1, d2 = separation(xa, x, b, box, dim)
             r2 = d0 * d0 + d1 * d1 + d2 * d2
             if r2 >= reach2 or r2 == 0.0:
                 continue
-            u0 = va[0] - v[b, 0]
-            u1 = va[1] - v[b, 1]
-            u2 = va[2] - v[b, 2] if dim == 3 else 0.0
+            u0, u1, u2 = separation(va, v, b, no_wrap, dim)
             xv = d0 * u0 + d1 * u1 + d2 * u2
             ax, av, dr = _pair(prm, True, rho[a], p_rho2[a], a_hydro, m[b], rho[b], p_rho2[b], r2, xv, xv,
                                g[0] * d0 + g[1] * d1 + g[2] * d2)
@@ -137,18 +134,13 @@ def fluid_rates(x, v, rho, p, m, xw, vw, vw_noslip, rhow, pw, mw, ff_start, ff, 
             drho_a += dr
         for k in range(fw_start[a], fw_start[a + 1]):
             b = fw[k]
-            d0 = xa[0] - xw[b, 0]
-            d1 = xa[1] - xw[b, 1]
-            d2 = xa[2] - xw[b, 2] if dim == 3 else 0.0
+            d0, d1, d2 = separation(xa, xw, b, no_wrap, dim)
             r2 = d0 * d0 + d1 * d1 + d2 * d2
             if r2 >= reach2 or r2 == 0.0:
                 continue
-            u0 = va[0] - vw_noslip[b, 0]
-            u1 = va[1] - vw_noslip[b, 1]
-            u2 = va[2] - vw_noslip[b, 2] if dim == 3 else 0.0
-            xv_cont = d0 * (va[0] - vw[b, 0]) + d1 * (va[1] - vw[b, 1])
-            if dim == 3:
-                xv_cont += d2 * (va[2] - vw[b, 2])
+            u0, u1, u2 = separation(va, vw_noslip, b, no_wrap, dim)
+            c0, c1, c2 = separation(va, vw, b, no_wrap, dim)
+            xv_cont = d0 * c0 + d1 * c1 + d2 * c2
             ax, av, dr = _pair(prm, False, rho[a], p_rho2[a], a_hydro, mw[b], rhow[b], pw_rho2[b], r2,
                                d0 * u0 + d1 * u1 + d2 * u2, xv_cont, 0.0)
             f0 += ax * d0 + av * u0

@@ -18,7 +18,7 @@ import numpy as np
 from numba import njit, prange
 
 from .kernels import kernel_dwdq, kernel_value
-from .neighbours import minimum_image
+from .neighbours import separation
 
 NEAR_SURFACE_KERNEL_SUM = 0.9
 SURFACE_KERNEL_SUM = 0.75
@@ -47,7 +47,7 @@ def _accumulate(prm, w_dx, vol, d0, d1, d2, grad, ksum):
 
 @njit(parallel=True, cache=True)
 def shift_positions(x, m, rho, xw, mw, rhow, ff_start, ff, fw_start, fw, box, prm, speed_max, dt):
-    """Move fluid positions ``x`` in place by the shifting displacement; returns the largest shift (m)."""
+    """Move fluid positions ``x`` in place by the shifting displacement."""
     n = x.shape[0]
     dim = prm.dim
     reach2 = (2.0 * prm.h) ** 2
@@ -55,21 +55,21 @@ def shift_positions(x, m, rho, xw, mw, rhow, ff_start, ff, fw_start, fw, box, pr
     coeff = prm.shift * prm.h * speed_max * dt
     cap = MAX_SHIFT_OVER_DX * prm.dx
     shift = np.zeros((n, 3))
+    no_wrap = np.zeros(3)
     for a in prange(n):
         grad = np.zeros(6)
+        xa = np.zeros(3)
+        for d in range(dim):
+            xa[d] = x[a, d]
         ksum = m[a] / rho[a] * kernel_value(prm.kernel, 0.0, prm.kernel_norm)
         for k in range(ff_start[a], ff_start[a + 1]):
             b = ff[k]
-            d0 = minimum_image(x[a, 0] - x[b, 0], box[0])
-            d1 = minimum_image(x[a, 1] - x[b, 1], box[1])
-            d2 = minimum_image(x[a, 2] - x[b, 2], box[2]) if dim == 3 else 0.0
+            d0, d1, d2 = separation(xa, x, b, box, dim)
             if 0.0 < d0 * d0 + d1 * d1 + d2 * d2 < reach2:
                 ksum = _accumulate(prm, w_dx, m[b] / rho[b], d0, d1, d2, grad, ksum)
         for k in range(fw_start[a], fw_start[a + 1]):
             b = fw[k]
-            d0 = x[a, 0] - xw[b, 0]
-            d1 = x[a, 1] - xw[b, 1]
-            d2 = x[a, 2] - xw[b, 2] if dim == 3 else 0.0
+            d0, d1, d2 = separation(xa, xw, b, no_wrap, dim)
             if 0.0 < d0 * d0 + d1 * d1 + d2 * d2 < reach2:
                 ksum = _accumulate(prm, w_dx, mw[b] / rhow[b], d0, d1, d2, grad, ksum)
         if ksum < SURFACE_KERNEL_SUM:
@@ -84,11 +84,6 @@ def shift_positions(x, m, rho, xw, mw, rhow, ff_start, ff, fw_start, fw, box, pr
         scale = -coeff * (cap / size if size > cap else 1.0)
         for d in range(dim):
             shift[a, d] = scale * grad[d]
-    largest = 0.0
-    for a in range(n):
-        s2 = 0.0
+    for a in prange(n):
         for d in range(dim):
             x[a, d] += shift[a, d]
-            s2 += shift[a, d] * shift[a, d]
-        largest = max(largest, math.sqrt(s2))
-    return largest
