@@ -4,7 +4,8 @@ import pytest
 from hypothesis import given, settings, strategies as st
 
 from dropwall.sph.integrator import Integrator
-from dropwall.sph.params import make_params, viscous_lattice_factor
+from dropwall.sph.params import gradient_lattice_factor, make_params, viscous_lattice_factor
+from dropwall.sph.rates import fluid_rates
 from dropwall.sph.state import ParticleState
 from dropwall.geometry import box_lattice
 
@@ -78,3 +79,30 @@ def test_uniform_pressure_exerts_no_force_in_the_interior():
     centre = np.all(np.abs(state.x - 7 * dx) < 3 * dx, axis=1)
     assert np.abs(acc[centre]).max() < 1e-9 * 4000 / 1010 / dx
     assert np.abs(drho).max() == 0.0
+
+
+@pytest.mark.parametrize("dim", [2, 3])
+def test_pressure_gradient_is_exact_for_a_hydrostatic_field_on_the_lattice(dim):
+    """p = p0 - rho g z at uniform density: interior particles must feel exactly +g (it balances gravity)."""
+    dx, rho0, g = 1.0e-3, 1000.0, 9.81
+    x = box_lattice(np.zeros(dim), np.full(dim, 12 * dx), dx)
+    n = len(x)
+    rho = np.full(n, rho0)
+    state = ParticleState(x=x, v=np.zeros_like(x), rho=rho, m=rho * dx ** dim, ids=np.arange(n),
+                          wall_x=np.zeros((0, dim)), wall_v=np.zeros((0, dim)), wall_volume=dx ** dim)
+    prm = make_params(dim, "wendland_c2", dx, 1.3, rho0, 20.0)
+    (ffs, ff), (fws, fw), _ = Integrator(state, prm)._current_neighbours(state)   # sorts the particles
+    p = 1.0e3 - rho0 * g * state.x[:, -1]
+    acc, drho = np.empty_like(x), np.empty(n)
+    empty = np.zeros((0, dim))
+    fluid_rates(state.x, state.v, state.rho, p, state.m, empty, empty, empty, np.zeros(0), np.zeros(0),
+                np.zeros(0), ffs, ff, fws, fw, np.zeros(3), prm, acc, drho)
+    centre = np.all(np.abs(state.x - 6 * dx) < 3 * dx, axis=1)
+    assert acc[centre, -1] == pytest.approx(np.full(centre.sum(), g), rel=1e-9)
+
+
+def test_gradient_lattice_factor_values():
+    """Wendland C2 at h = 1.3 dx: 0.974 (2-D), 0.979 (3-D); tends to 1 for wide kernels."""
+    assert gradient_lattice_factor(0, 2, 1.3) == pytest.approx(0.9739, abs=1e-4)
+    assert gradient_lattice_factor(0, 3, 1.3) == pytest.approx(0.9789, abs=1e-4)
+    assert abs(gradient_lattice_factor(0, 2, 3.0) - 1.0) < 1e-3

@@ -24,9 +24,9 @@ def test_poiseuille_quick_profile():
     assert result["error"] <= 0.02
 
 
-@pytest.mark.xfail(strict=True, reason="known defect: the pressure settles 2.7 % (2-D) above rho0 g (H - z): "
-                   "the kernel-gradient lattice moment is 0.974 at h = 1.3 dx (hydrostatic.py docstring)")
 def test_hydrostatic_quick_meets_the_two_percent_target():
+    # with the lattice-calibrated gradient the settled error is the 0.25 % compression the reference
+    # neglects (hydrostatic.py docstring), far inside 2 % even at 20 (2-D) and 12 (3-D) layers
     result = hydrostatic.run(quick=True)
     for case in result["cases"]:
         assert case["rel_error"] <= hydrostatic.TOLERANCE
@@ -37,7 +37,6 @@ def test_hydrostatic_quick_column_comes_to_rest():
     result = hydrostatic.run(quick=True)
     for case in result["cases"]:
         assert case["max_speed_over_sqrt_gH"] < 0.01
-        assert case["p_bottom_Pa"] > 0.97 * case["p_reference_Pa"]
 
 
 def test_impact_quick_spreads_like_the_reference_in_the_inertial_phase():

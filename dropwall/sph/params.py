@@ -23,6 +23,7 @@ class SPHParams(NamedTuple):
     gamma: float          # Tait exponent
     p_back: float         # background pressure (Pa)
     mu: float             # dynamic viscosity of the liquid (Pa s); 0 switches laminar viscosity off
+    grad_lattice: float   # 1 / (lattice consistency of the kernel gradient), see gradient_lattice_factor
     visc_lattice: float   # 1 / (lattice consistency of the viscous operator), see viscous_lattice_factor
     alpha_av: float       # Monaghan artificial viscosity alpha (0 = off)
     beta_av: float        # Monaghan artificial viscosity beta
@@ -33,16 +34,9 @@ class SPHParams(NamedTuple):
     shift: float          # particle-shifting coefficient (0 = off)
 
 
-def viscous_lattice_factor(kernel, dim, smoothing_ratio):
-    """What the Morris viscous operator gives for the Laplacian of u = z^2 (exactly 2) on the initial
-    square/cubic lattice, divided by 2.
-
-    The operator 2 sum_b V_b (u_a - u_b) (x_ab . grad W)/(r^2 + eps) is consistent only in the
-    continuum limit; on a lattice with h = 1.3 dx the Wendland C2 kernel gives 0.963 (2-D), i.e. a
-    viscosity 3.7 % too low, which shows directly in Poiseuille flow. Dividing the viscous term by this
-    factor makes it exact for quadratic fields on the initial lattice (the same idea as the kernel
-    gradient renormalisation of Randles & Libersky 1996, CMAME 139:375, applied as one constant).
-    """
+def _lattice_neighbourhood(kernel, dim, smoothing_ratio):
+    """Offsets (units of dx) of the neighbours of a lattice particle at the origin, their distances and
+    (dW/dr)/r, all for dx = 1."""
     h = smoothing_ratio
     reach = int(np.ceil(SUPPORT_RADIUS * h))
     ticks = np.arange(-reach, reach + 1, dtype=float)
@@ -52,9 +46,39 @@ def viscous_lattice_factor(kernel, dim, smoothing_ratio):
     pts, r = pts[keep], r[keep]
     norm = kernel_norm(kernel, dim, h)
     fab = np.array([kernel_dwdq(kernel, q, norm) for q in r / h]) / (h * r)
+    return pts, r, fab
+
+
+def gradient_lattice_factor(kernel, dim, smoothing_ratio):
+    """What the SPH gradient sum_b V_b (f_b - f_a) grad_a W_ab gives for f = z (exactly 1) on the initial
+    square/cubic lattice: the first moment -sum_b V_b z_b^2 (dW/dr)/r.
+
+    For the Wendland C2 kernel at h = 1.3 dx it is 0.974 (2-D) and 0.979 (3-D): the symmetric pressure
+    gradient then needs a pressure field 2.7 % steeper than rho g to hold a resting column, which is
+    exactly the error the hydrostatic validation showed. Dividing the kernel gradient of the pressure,
+    continuity and artificial-viscosity terms by this factor makes them exact for linear fields on the
+    initial lattice -- the constant, lattice-calibrated form of the kernel-gradient renormalisation of
+    Randles & Libersky 1996 (CMAME 139:375, Eq. (21)) and Bonet & Lok 1999 (CMAME 180:97). Being one
+    constant for all pairs, it keeps every pair term antisymmetric, so momentum stays conserved.
+    """
+    pts, _, fab = _lattice_neighbourhood(kernel, dim, smoothing_ratio)
+    return float(-np.sum(pts[:, -1] ** 2 * fab))
+
+
+def viscous_lattice_factor(kernel, dim, smoothing_ratio):
+    """What the Morris viscous operator gives for the Laplacian of u = z^2 (exactly 2) on the initial
+    square/cubic lattice, divided by 2.
+
+    The operator 2 sum_b V_b (u_a - u_b) (x_ab . grad W)/(r^2 + eps) is consistent only in the
+    continuum limit; on a lattice with h = 1.3 dx the Wendland C2 kernel gives 0.963 (2-D), i.e. a
+    viscosity 3.7 % too low, which shows directly in Poiseuille flow. Dividing the viscous term by this
+    factor makes it exact for quadratic fields on the initial lattice (the same calibration as
+    :func:`gradient_lattice_factor`, for the second derivative).
+    """
+    pts, r, fab = _lattice_neighbourhood(kernel, dim, smoothing_ratio)
+    h = smoothing_ratio
     du = -pts[:, -1] ** 2                     # u_a - u_b with a at the origin
-    lap = np.sum(2.0 * du * r * r * fab / (r * r + LAPLACIAN_EPS * h * h))
-    return lap / 2.0
+    return float(np.sum(2.0 * du * r * r * fab / (r * r + LAPLACIAN_EPS * h * h)) / 2.0)
 
 
 def make_params(dim, kernel, dx, smoothing_ratio, rho0, c0, eos="tait", gamma=7.0, p_back=0.0, mu=0.0,
@@ -65,5 +89,6 @@ def make_params(dim, kernel, dx, smoothing_ratio, rho0, c0, eos="tait", gamma=7.
     g = list(gravity) + [0.0] * (3 - len(gravity))
     return SPHParams(dim=dim, kernel=kid, h=h, kernel_norm=kernel_norm(kid, dim, h), dx=dx, eos=EOS_IDS[eos],
                      rho0=rho0, c0=c0, gamma=gamma, p_back=p_back, mu=mu,
+                     grad_lattice=1.0 / gradient_lattice_factor(kid, dim, smoothing_ratio),
                      visc_lattice=1.0 / viscous_lattice_factor(kid, dim, smoothing_ratio),
                      alpha_av=alpha, beta_av=beta, delta=delta, gx=g[0], gy=g[1], gz=g[2], shift=shift)

@@ -76,14 +76,15 @@ def _pair(prm, fluid_pair, a_rho, a_p_rho2, a_hydro, b_m, b_rho, b_p_rho2, r2, x
     fab = kernel_dwdq(prm.kernel, r / h, prm.kernel_norm) / (h * r)
     r2_fab = r2 * fab
     r2_eps = r2 + LAPLACIAN_EPS * h * h
-    drho = continuity_term(b_m, xab_dot_vcont, fab)
+    grad = fab * prm.grad_lattice        # first-derivative terms use the lattice-calibrated gradient
+    drho = continuity_term(b_m, xab_dot_vcont, grad)
     if prm.delta > 0.0 and fluid_pair:
         drho += density_diffusion_term(prm.delta, h, prm.c0, a_rho, b_rho, a_hydro * g_dot_xab, b_m / b_rho,
                                        r2_fab, r2_eps)
-    along_x = pressure_term(b_m, a_p_rho2, b_p_rho2, fab)
+    along_x = pressure_term(b_m, a_p_rho2, b_p_rho2, grad)
     if prm.alpha_av > 0.0:
         along_x += artificial_viscosity_term(b_m, prm.alpha_av, prm.beta_av, h, prm.c0, a_rho, b_rho,
-                                             xab_dot_vab, r2_eps, fab)
+                                             xab_dot_vab, r2_eps, grad)
     along_v = 0.0
     if prm.mu > 0.0:
         along_v = prm.visc_lattice * laminar_viscosity_term(b_m, prm.mu, prm.mu, a_rho, b_rho, r2_fab, r2_eps)

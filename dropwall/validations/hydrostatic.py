@@ -6,12 +6,9 @@ bottom fluid layer (z < dx), averaged over the last quarter of the run, is compa
 rho0 g (H - z) at the layer's mean height; drift is the change of that pressure between the second
 and the last quarter. Walls: Adami et al. 2012 dummy particles on the bottom and the four sides.
 Tolerance 2 % (the issue's). The reference neglects the 0.5 % compression of the column
-(g H / c0^2 with c0 = 10 sqrt(2 g H)), a 0.25 % effect. KNOWN DEFECT: the settled pressure is 2.7 %
-(2-D, 20 and 40 layers) and 1.4 % (3-D, 30 layers, still settling) above the reference, at every depth
-in proportion to the depth. Diagnosis: the kernel-gradient first moment on the h = 1.3 dx lattice,
--sum_b V_b z_b^2 (dW/dr)/r, is 0.974 (2-D) / 0.979 (3-D) for Wendland C2 instead of 1, so the SPH
-pressure gradient must be 1/0.974 = 1.027 times steeper to hold the column up. The fix is a gradient
-renormalisation (as done for the viscous operator in sph/params.py) or a larger h/dx.
+(g H / c0^2 with c0 = 10 sqrt(2 g H)), a 0.25 % effect. This test found the kernel-gradient lattice
+error that sph/params.py:gradient_lattice_factor now calibrates away: before it, the settled pressure
+was 2.7 % (2-D) too high at every depth.
 """
 import math
 
