@@ -23,7 +23,8 @@ def resting_layer(dim=2, p_fluid=0.0, gravity=0.0):
 def test_wall_takes_the_fluid_pressure_without_gravity():
     state, prm = resting_layer(p_fluid=250.0)
     integ = Integrator(state, prm)
-    integ._rates(state, state.x, state.v, state.rho, integ._current_neighbours(state))
+    lists = integ._current_neighbours(state)          # sorts the particles: read the arrays after it
+    integ._rates(state, state.x, state.v, state.rho, lists)
     reached = integ.walls.rho > 0
     touched = np.abs(integ.walls.p - prm.p_back) > 0
     assert touched.sum() > 10
@@ -35,7 +36,8 @@ def test_wall_pressure_adds_the_hydrostatic_head():
     """Adami Eq. (27): with uniform fluid pressure the wall gets p + rho g (z_f - z_w) (kernel-weighted)."""
     state, prm = resting_layer(p_fluid=0.0, gravity=9.81)
     integ = Integrator(state, prm)
-    integ._rates(state, state.x, state.v, state.rho, integ._current_neighbours(state))
+    lists = integ._current_neighbours(state)          # sorts the particles: read the arrays after it
+    integ._rates(state, state.x, state.v, state.rho, lists)
     centre = (np.abs(state.wall_x[:, 0]) < 2e-3) & (state.wall_x[:, -1] > -1e-3)
     assert centre.sum() == 4   # the top wall layer under the middle of the fluid
     # the nearest fluid layer is 1 dx above the top wall layer; farther layers weigh less in the kernel
@@ -47,7 +49,8 @@ def test_no_slip_mirror_velocity():
     state, prm = resting_layer()
     state.v[:, 0] = 0.2
     integ = Integrator(state, prm)
-    integ._rates(state, state.x, state.v, state.rho, integ._current_neighbours(state))
+    lists = integ._current_neighbours(state)          # sorts the particles: read the arrays after it
+    integ._rates(state, state.x, state.v, state.rho, lists)
     top = (np.abs(state.wall_x[:, 0]) < 2e-3) & (state.wall_x[:, -1] > -1e-3)
     assert integ.walls.v_noslip[top, 0] == pytest.approx(-0.2)
 
@@ -78,3 +81,22 @@ def test_collapsing_time_step_is_diagnosed():
     state.dt_first = 1.0   # pretend the run started with a 1 s step: the real one is far below 1e-3 of it
     with pytest.raises(SimulationUnstable, match="time step collapsed"):
         integ.step(state, 10.0)
+
+
+def test_walls_are_seen_across_a_periodic_boundary():
+    """A fluid particle next to the periodic seam must get the same wall pressure push as one in the middle."""
+    dim, dx = 2, 1e-3
+    length = 12 * dx
+    x = box_lattice(np.array([0.0, 0.0]), np.array([length, 4 * dx]), dx)
+    wall_x = box_lattice(np.array([0.0, -3 * dx]), np.array([length, 0.0]), dx)
+    prm = make_params(dim, "wendland_c2", dx, 1.3, 1000.0, 10.0)
+    rho = np.full(len(x), density(prm.eos, 500.0, prm.rho0, prm.c0, prm.gamma, prm.p_back))
+    state = ParticleState(x=x, v=np.zeros_like(x), rho=rho, m=rho * dx ** dim, ids=np.arange(len(x)),
+                          wall_x=wall_x, wall_v=np.zeros_like(wall_x), wall_volume=dx ** dim)
+    integ = Integrator(state, prm, periodic=(np.zeros(2), np.array([length, 0.0])))
+    lists = integ._current_neighbours(state)          # sorts the particles: read the arrays after it
+    acc, _ = integ._rates(state, state.x, state.v, state.rho, lists)
+    bottom = state.x[:, 1] < dx
+    assert bottom.sum() == 12
+    assert acc[bottom, 1] == pytest.approx(np.full(12, acc[bottom, 1].mean()), rel=1e-9)
+    assert integ.walls.p[state.wall_x[:, 1] > -dx] == pytest.approx(500.0, rel=1e-9)

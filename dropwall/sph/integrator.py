@@ -98,8 +98,8 @@ class Integrator:
         pressure_field(prm.eos, rho, prm.rho0, prm.c0, prm.gamma, prm.p_back, p)
         (ffs, ff), (fws, fw), (wfs, wf) = lists
         w = self.walls
-        extrapolate_wall_state(state.wall_x, state.wall_v, w.a, x, v, rho, p, wfs, wf, prm, state.wall_volume,
-                               w.p, w.rho, w.m, w.v_noslip)
+        extrapolate_wall_state(state.wall_x, state.wall_v, w.a, x, v, rho, p, wfs, wf, self.box, prm,
+                               state.wall_volume, w.p, w.rho, w.m, w.v_noslip)
         acc = np.empty_like(v)
         drho = np.empty_like(rho)
         fluid_rates(x, v, rho, p, state.m, state.wall_x, state.wall_v, w.v_noslip, w.rho, w.p, w.m,

@@ -135,7 +135,7 @@ def fluid_rates(x, v, rho, p, m, xw, vw, vw_noslip, rhow, pw, mw, ff_start, ff, 
             drho_a += dr
         for k in range(fw_start[a], fw_start[a + 1]):
             b = fw[k]
-            d0, d1, d2 = separation(xa, xw, b, no_wrap, dim)
+            d0, d1, d2 = separation(xa, xw, b, box, dim)
             r2 = d0 * d0 + d1 * d1 + d2 * d2
             if r2 >= reach2 or r2 == 0.0:
                 continue

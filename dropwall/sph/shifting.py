@@ -55,7 +55,6 @@ def shift_positions(x, m, rho, xw, mw, rhow, ff_start, ff, fw_start, fw, box, pr
     coeff = prm.shift * prm.h * speed_max * dt
     cap = MAX_SHIFT_OVER_DX * prm.dx
     shift = np.zeros((n, 3))
-    no_wrap = np.zeros(3)
     for a in prange(n):
         grad = np.zeros(6)
         xa = np.zeros(3)
@@ -69,7 +68,7 @@ def shift_positions(x, m, rho, xw, mw, rhow, ff_start, ff, fw_start, fw, box, pr
                 ksum = _accumulate(prm, w_dx, m[b] / rho[b], d0, d1, d2, grad, ksum)
         for k in range(fw_start[a], fw_start[a + 1]):
             b = fw[k]
-            d0, d1, d2 = separation(xa, xw, b, no_wrap, dim)
+            d0, d1, d2 = separation(xa, xw, b, box, dim)
             if 0.0 < d0 * d0 + d1 * d1 + d2 * d2 < reach2:
                 ksum = _accumulate(prm, w_dx, mw[b] / rhow[b], d0, d1, d2, grad, ksum)
         if ksum < SURFACE_KERNEL_SUM:

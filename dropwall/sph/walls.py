@@ -8,15 +8,17 @@ from numba import njit, prange
 
 from .eos import density
 from .kernels import kernel_value
+from .neighbours import minimum_image
 
 
 @njit(parallel=True, cache=True)
-def extrapolate_wall_state(xw, vw, aw, x, v, rho, p, wf_start, wf, prm, vol_w, pw, rhow, mw, vw_noslip):
+def extrapolate_wall_state(xw, vw, aw, x, v, rho, p, wf_start, wf, box, prm, vol_w, pw, rhow, mw, vw_noslip):
     """Fill wall pressure ``pw`` (Pa), density ``rhow``, mass ``mw = rhow * vol_w`` and no-slip velocity.
 
     Adami et al. 2012, Eq. (27): p_w = [sum_f p_f W_wf + (g - a_w) . sum_f rho_f x_wf W_wf] / sum_f W_wf,
     Eq. (22)-(23): v~_w = 2 v_w - sum_f v_f W_wf / sum_f W_wf. A wall particle with no fluid in reach
-    keeps the background pressure and its own velocity.
+    keeps the background pressure and its own velocity. Distances use the minimum image on periodic
+    axes (``box``), like every pair loop.
     """
     nw = xw.shape[0]
     dim = prm.dim
@@ -31,7 +33,7 @@ def extrapolate_wall_state(xw, vw, aw, x, v, rho, p, wf_start, wf, prm, vol_w, p
             r2 = 0.0
             g_dot_x = 0.0
             for d in range(dim):
-                dx = xw[w, d] - x[f, d]
+                dx = minimum_image(xw[w, d] - x[f, d], box[d])
                 r2 += dx * dx
                 g_d = prm.gx if d == 0 else (prm.gy if d == 1 else prm.gz)
                 g_dot_x += (g_d - aw[w, d]) * dx
