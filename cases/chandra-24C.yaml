@@ -20,7 +20,7 @@ ambient:
 numerics:
   dimension: 3
   particles_per_diameter: 20
-  kernel: wendland_c2
+  kernel: hyperbolic
   end_time: 4 ms
   output_interval: 0.5 ms
   sample_interval: 0.02 ms

@@ -12,7 +12,7 @@ import yaml
 
 from . import fluids
 from .materials import available_materials
-from .sph.kernels import KERNEL_IDS
+from .sph.kernels import DEFAULT_KERNEL, KERNEL_IDS
 from .sph.eos import EOS_IDS
 from .units import UnitError, format_si, parse_quantity
 
@@ -66,7 +66,7 @@ SCHEMA = {
     "numerics": {
         "dimension": Field("int", 3, low=2, high=3, help="2 (planar) or 3"),
         "particles_per_diameter": Field("int", 20, low=4, high=400, help="D0 / particle spacing"),
-        "kernel": Field("choice", "wendland_c2", choices=lambda: list(KERNEL_IDS), help="smoothing kernel"),
+        "kernel": Field("choice", DEFAULT_KERNEL, choices=lambda: list(KERNEL_IDS), help="smoothing kernel"),
         "smoothing_ratio": Field("float", 1.3, low=1.0, high=2.5, help="h / particle spacing"),
         "eos": Field("choice", "tait", choices=lambda: list(EOS_IDS), help="equation of state"),
         "sound_speed_factor": Field("float", 10.0, low=3.0, high=100.0,

@@ -41,7 +41,7 @@ def test_contract_key_paths_exist():
     ("drop.temperature", "120 degC", ["drop.temperature", "n-heptane"]),
     ("drop.fluid", "mercury", ["drop.fluid", "mercury", "n-heptane", "water"]),
     ("numerics.dimension", 4, ["numerics.dimension", "4", ">= 2 and <= 3"]),
-    ("numerics.kernel", "gauss", ["numerics.kernel", "wendland_c2"]),
+    ("numerics.kernel", "gauss", ["numerics.kernel", "hyperbolic", "wendland_c2"]),
     ("physics.surface_tension", True, ["physics.surface_tension", "not available", "false"]),
     ("numerics.output_interval", "5 ms", ["numerics.output_interval", "end_time"]),
 ])

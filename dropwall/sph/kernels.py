@@ -19,6 +19,11 @@ CUBIC_SPLINE = 1
 HYPERBOLIC = 2
 KERNEL_IDS = {"wendland_c2": WENDLAND_C2, "cubic_spline": CUBIC_SPLINE, "hyperbolic": HYPERBOLIC}
 SUPPORT_RADIUS = 2.0  # in units of h, for every kernel here
+DEFAULT_KERNEL = "hyperbolic"
+# The default: at h = 1.3 dx the Wendland C2 kernel lets a slowly growing mode develop along the side
+# walls of a resting 3-D tank (e-folding ~0.1 s, after ~5000 steps; validation/results/hydrostatic.json
+# history); the cubic spline and the hyperbolic kernel stay at rest, and the hyperbolic kernel is the
+# more accurate of the two on the elliptical drop (0.28 % vs 0.54 % at nx = 80).
 
 
 @njit(cache=True)

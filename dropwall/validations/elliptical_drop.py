@@ -9,6 +9,7 @@ curve is the RK4 solution of Monaghan's ODEs (validation/reference/monaghan1994_
 import numpy as np
 import pandas as pd
 
+from ..sph.kernels import DEFAULT_KERNEL
 from ..sph.params import make_params
 from ..sph.state import ParticleState
 from .common import REFERENCE, advance, finish
@@ -24,7 +25,7 @@ def exact_b(t_s):
     return float(np.interp(t_s * 1e3, table["t_ms"], table["b_semi_axis_y_over_R0"]))
 
 
-def initial_state(nx, kernel="wendland_c2", hdx=1.3, c0=1400.0, alpha=0.1):
+def initial_state(nx, kernel=DEFAULT_KERNEL, hdx=1.3, c0=1400.0, alpha=0.1):
     """Particles and parameters of the test at lattice spacing 1/nx."""
     dx = 1.0 / nx
     ticks = np.arange(-nx, nx + 1) * dx
@@ -39,7 +40,7 @@ def initial_state(nx, kernel="wendland_c2", hdx=1.3, c0=1400.0, alpha=0.1):
     return state, prm
 
 
-def simulate(nx, kernel="wendland_c2", fixed_dt=None, end_time=END_TIME):
+def simulate(nx, kernel=DEFAULT_KERNEL, fixed_dt=None, end_time=END_TIME):
     """Run the test; returns (b, exact b, particles, steps, wall seconds)."""
     state, prm = initial_state(nx, kernel)
     _, wall = advance(state, prm, end_time, fixed_dt=fixed_dt)
@@ -69,4 +70,4 @@ def run(quick=False):
 
     return finish("elliptical-drop", quick, "semi-axis b at t = 7.6 ms (largest particle y)", b, b_exact, err,
                   "relative", err <= TOLERANCE, f"relative error <= {TOLERANCE:g}", n, steps, wall,
-                  extra={"nx": nx, "kernel": "wendland_c2", "smoothing_ratio": 1.3}, plot=plot)
+                  extra={"nx": nx, "kernel": DEFAULT_KERNEL, "smoothing_ratio": 1.3}, plot=plot)

@@ -16,6 +16,7 @@ import numpy as np
 
 from ..geometry import box_lattice, tank_walls, wall_layers_needed
 from ..sph.eos import TAIT, density
+from ..sph.kernels import DEFAULT_KERNEL
 from ..sph.params import make_params
 from ..sph.state import ParticleState
 from .common import advance, finish
@@ -46,7 +47,7 @@ def tank(dim, layers_per_height):
     n = x.shape[0]
     state = ParticleState(x=x, v=np.zeros_like(x), rho=rho, m=rho * dx ** dim, ids=np.arange(n), wall_x=wall_x,
                           wall_v=np.zeros_like(wall_x), wall_volume=dx ** dim)
-    prm = make_params(dim, "wendland_c2", dx, 1.3, RHO0, c0, mu=MU, alpha=SETTLING_ALPHA, delta=0.1,
+    prm = make_params(dim, DEFAULT_KERNEL, dx, 1.3, RHO0, c0, mu=MU, alpha=SETTLING_ALPHA, delta=0.1,
                       gravity=[0.0] * (dim - 1) + [-G])
     return state, prm, dx
 

@@ -9,6 +9,7 @@ The error is the L2 norm over particles, sqrt(sum (u - u_exact)^2 / sum u_exact^
 import numpy as np
 
 from ..geometry import box_lattice, wall_layers_needed
+from ..sph.kernels import DEFAULT_KERNEL
 from ..sph.params import make_params
 from ..sph.state import ParticleState
 from .common import advance, finish
@@ -38,7 +39,7 @@ def simulate(layers):
     n = x.shape[0]
     state = ParticleState(x=x, v=np.zeros_like(x), rho=np.full(n, RHO0), m=np.full(n, RHO0 * dx * dx),
                           ids=np.arange(n), wall_x=wall_x, wall_v=np.zeros_like(wall_x), wall_volume=dx * dx)
-    prm = make_params(2, "wendland_c2", dx, 1.3, RHO0, c0, eos="linear", mu=NU * RHO0, delta=0.1,
+    prm = make_params(2, DEFAULT_KERNEL, dx, 1.3, RHO0, c0, eos="linear", mu=NU * RHO0, delta=0.1,
                       gravity=(FORCE, 0.0))
     t_end = 1.2 * WIDTH ** 2 / NU
     _, wall = advance(state, prm, t_end, periodic=(np.zeros(2), np.array([length, 0.0])),
