@@ -8,7 +8,8 @@ Definitions (DESIGN.md Sec. 7), for positions in the wall frame (wall plane z = 
 * ``beta`` (contact spread factor) = D/D0 with D the wetted diameter: in 3-D twice the largest
   wall-parallel distance of a contact particle from the contact patch's centroid, in 2-D the width of
   the contact patch; plus one spacing (a particle stands for dx of liquid, centre to edge dx/2 each side);
-* ``beta_extent`` = the same for every particle of the main body (largest lateral extent);
+* ``beta_extent`` = the same for every liquid particle at any height (largest lateral extent), so that
+  ``beta_extent >= beta`` always;
 * droplets = connected components of liquid particles linked within ``LINK_LENGTH`` spacings
   (friends-of-friends); the main body is the largest.
 """
@@ -52,7 +53,7 @@ def impact_diagnostics(x, v, m, dx, d0):
     detached = [c for c in range(len(counts)) if c != main and counts[c] >= MIN_DROPLET_PARTICLES]
     return {
         "beta": _lateral_diameter(x[all_contact], dim, dx) / d0,
-        "beta_extent": _lateral_diameter(body, dim, dx) / d0,
+        "beta_extent": _lateral_diameter(x, dim, dx) / d0,
         "height_m": float(body[:, -1].max() + 0.5 * dx),
         "kinetic_energy_J": float(0.5 * np.sum(m * np.einsum("ij,ij->i", v, v))),
         "liquid_mass_kg": float(m.sum()),

@@ -29,6 +29,7 @@ def test_run_directory_contents(small_2d_case, tmp_path):
     assert summary["beta_max"] > 1.5
     assert frame["t_s"].iloc[0] < 0 <= frame["t_s"].iloc[-1]
     assert (frame["beta"][frame["t_s"] < 0] == 0).all()
+    assert (frame["beta_extent"] >= frame["beta"] - 1e-12).all()
     assert len(list(tmp_path.glob("fluid_*.vtu"))) == 6     # the start, contact, then every 0.1 ms to 0.4 ms
 
 
@@ -76,3 +77,10 @@ def test_resume_refuses_another_case(small_2d_case, tmp_path):
     changed = load_case(CASES / "chandra-24C.yaml", ["numerics.dimension=2", "numerics.particles_per_diameter=10"])
     with pytest.raises(run_module.ResumeError, match="different case"):
         run_case(changed, tmp_path, resume=True, progress=False)
+
+
+def test_progress_bar_only_on_a_terminal(small_2d_case, tmp_path, capsys):
+    run_case(small_2d_case, tmp_path / "quiet")                 # stderr is captured: not a terminal
+    assert "ms [" not in capsys.readouterr().err
+    run_case(small_2d_case, tmp_path / "bar", progress=True)
+    assert "0.400/0.400 ms [" in capsys.readouterr().err
