@@ -91,6 +91,25 @@ def _pair(prm, fluid_pair, a_rho, a_p_rho2, a_hydro, b_m, b_rho, b_p_rho2, r2, x
     return along_x, along_v, drho
 
 
+@njit(cache=True, inline="always")
+def _neighbour_share(prm, fluid_pair, xa, va, a_rho, a_p_rho2, a_hydro, xs, vs_visc, vs_cont, ms, rhos, p_rho2s, b,
+                     box, no_wrap, g, reach2):
+    """Acceleration (three components) and d rho/dt that neighbour ``b`` of the source arrays gives particle
+    a; zero beyond the kernel support. ``vs_visc`` is the velocity the viscous terms see, ``vs_cont`` the
+    one continuity sees (both the fluid velocity for fluid pairs; Adami's mirrored and real wall
+    velocities for wall pairs)."""
+    d0, d1, d2 = separation(xa, xs, b, box, prm.dim)
+    r2 = d0 * d0 + d1 * d1 + d2 * d2
+    if r2 >= reach2 or r2 == 0.0:
+        return 0.0, 0.0, 0.0, 0.0
+    u0, u1, u2 = separation(va, vs_visc, b, no_wrap, prm.dim)
+    c0, c1, c2 = separation(va, vs_cont, b, no_wrap, prm.dim)
+    g_dot_x = g[0] * d0 + g[1] * d1 + g[2] * d2 if fluid_pair else 0.0
+    ax, av, dr = _pair(prm, fluid_pair, a_rho, a_p_rho2, a_hydro, ms[b], rhos[b], p_rho2s[b], r2,
+                       d0 * u0 + d1 * u1 + d2 * u2, d0 * c0 + d1 * c1 + d2 * c2, g_dot_x)
+    return ax * d0 + av * u0, ax * d1 + av * u1, ax * d2 + av * u2, dr
+
+
 @njit(parallel=True, cache=True)
 def fluid_rates(x, v, rho, p, m, xw, vw, vw_noslip, rhow, pw, mw, ff_start, ff, fw_start, fw, box, prm,
                 acc, drho):
@@ -120,33 +139,18 @@ def fluid_rates(x, v, rho, p, m, xw, vw, vw_noslip, rhow, pw, mw, ff_start, ff, 
         drho_a = 0.0
         a_hydro = rho[a] / sound_speed_squared(prm.eos, rho[a], prm.rho0, prm.c0, prm.gamma)
         for k in range(ff_start[a], ff_start[a + 1]):
-            b = ff[k]
-            d0, d1, d2 = separation(xa, x, b, box, dim)
-            r2 = d0 * d0 + d1 * d1 + d2 * d2
-            if r2 >= reach2 or r2 == 0.0:
-                continue
-            u0, u1, u2 = separation(va, v, b, no_wrap, dim)
-            xv = d0 * u0 + d1 * u1 + d2 * u2
-            ax, av, dr = _pair(prm, True, rho[a], p_rho2[a], a_hydro, m[b], rho[b], p_rho2[b], r2, xv, xv,
-                               g[0] * d0 + g[1] * d1 + g[2] * d2)
-            f0 += ax * d0 + av * u0
-            f1 += ax * d1 + av * u1
-            f2 += ax * d2 + av * u2
+            s0, s1, s2, dr = _neighbour_share(prm, True, xa, va, rho[a], p_rho2[a], a_hydro, x, v, v, m, rho,
+                                              p_rho2, ff[k], box, no_wrap, g, reach2)
+            f0 += s0
+            f1 += s1
+            f2 += s2
             drho_a += dr
         for k in range(fw_start[a], fw_start[a + 1]):
-            b = fw[k]
-            d0, d1, d2 = separation(xa, xw, b, box, dim)
-            r2 = d0 * d0 + d1 * d1 + d2 * d2
-            if r2 >= reach2 or r2 == 0.0:
-                continue
-            u0, u1, u2 = separation(va, vw_noslip, b, no_wrap, dim)
-            c0, c1, c2 = separation(va, vw, b, no_wrap, dim)
-            xv_cont = d0 * c0 + d1 * c1 + d2 * c2
-            ax, av, dr = _pair(prm, False, rho[a], p_rho2[a], a_hydro, mw[b], rhow[b], pw_rho2[b], r2,
-                               d0 * u0 + d1 * u1 + d2 * u2, xv_cont, 0.0)
-            f0 += ax * d0 + av * u0
-            f1 += ax * d1 + av * u1
-            f2 += ax * d2 + av * u2
+            s0, s1, s2, dr = _neighbour_share(prm, False, xa, va, rho[a], p_rho2[a], a_hydro, xw, vw_noslip, vw,
+                                              mw, rhow, pw_rho2, fw[k], box, no_wrap, g, reach2)
+            f0 += s0
+            f1 += s1
+            f2 += s2
             drho_a += dr
         acc[a, 0] = f0 + g[0]
         acc[a, 1] = f1 + g[1]
