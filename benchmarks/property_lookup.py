@@ -8,6 +8,7 @@
   the worst relative error per column over all cases (independent of the builder's midpoint check);
 * lookup cost: a single-threaded numba loop over 10^6 particles at random temperatures reading
   mu_l, k_l, sigma, cp_l (liquid) and p_sat (saturation), best of 7 runs, in ns per particle;
+* core refresh: the per-step lookup the core does (sph/particle_properties.py), ns per particle;
 * thermo-CoolProp: the relative deviation of CoolProp from thermo's independent correlations
   (dropwall.fluids.THERMO_METHODS) at 24 degC, the normal boiling point minus 5 K and midway, 1 atm.
 """
@@ -19,10 +20,12 @@ import warnings
 from pathlib import Path
 
 import numpy as np
+import numba
 from numba import njit
 
 from dropwall import fluids as F
 from dropwall import property_tables as pt
+from dropwall.sph.particle_properties import ParticleProperties
 
 RESULTS = Path(__file__).parent / "results" / "property-lookup.json"
 BAR = 1e5
@@ -130,6 +133,23 @@ def lookup_cost(rng):
             "ns_per_lookup": (total - memory) / 5}
 
 
+def core_refresh(rng):
+    """The core's per-step refresh (ParticleProperties.update: mu, k, c_p, sigma into four arrays) over
+    10^6 particles at random temperatures, best of 7, ns per particle."""
+    tb = pt.build_property_tables("n-heptane", "air", BAR)
+    grid = pt.table_temperatures(tb.liquid)
+    T = rng.uniform(grid[0], grid[-1], PARTICLES)
+    props = ParticleProperties.from_table(tb.liquid, T[:10])
+    props = ParticleProperties.from_table(tb.liquid, T)
+    times = []
+    for _ in range(7):
+        t = time.perf_counter()
+        props.update(T)
+        times.append(time.perf_counter() - t)
+    return {"particles": PARTICLES, "what": "ParticleProperties.update: mu, k, cp, sigma written per particle",
+            "threads": numba.get_num_threads(), "ns_per_particle": min(times) / PARTICLES * 1e9}
+
+
 def thermo_vs_coolprop():
     table = {}
     for fluid in F.available_fluids():
@@ -153,10 +173,11 @@ def main():
         "build_time": build_times(),
         "interpolation_error": interpolation_errors(rng),
         "lookup_cost": lookup_cost(rng),
+        "core_refresh": core_refresh(rng),
         "thermo_vs_coolprop_percent": thermo_vs_coolprop(),
     }
     RESULTS.write_text(json.dumps(result, indent=1, allow_nan=False) + "\n")
-    print(json.dumps({k: result[k] for k in ("build_time", "lookup_cost")}, indent=1))
+    print(json.dumps({k: result[k] for k in ("build_time", "lookup_cost", "core_refresh")}, indent=1))
     for name, e in result["interpolation_error"].items():
         print(f"{name:10s} {e['worst_relative_error']:.2e}  ({e['case']})")
     print(f"written {RESULTS}")

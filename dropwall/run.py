@@ -17,6 +17,7 @@ from .output import SnapshotSeries, load_checkpoint, save_checkpoint, write_poin
 from .scene import impact_scene
 from .sph.eos import pressure_field
 from .sph.integrator import Integrator
+from .sph.particle_properties import ParticleProperties
 from .sph.state import SimulationUnstable
 
 CHECKPOINT = "checkpoint.npz"
@@ -75,8 +76,10 @@ def run_case(case, out_dir, resume=False, progress=None):
     else:
         case.write_resolved(out / "case.resolved.yaml")
         write_points_vtu(out / "wall.vtu", scene.state.wall_x, {})
+    props = ParticleProperties.from_table(scene.properties.liquid, state.T)
     integ = Integrator(state, scene.prm, coeffs=scene.coeffs, containment=scene.containment,
-                       containment_hint=scene.containment_hint, wall_unit_normal=scene.wall_unit_normal)
+                       containment_hint=scene.containment_hint, wall_unit_normal=scene.wall_unit_normal,
+                       properties=props)
     integ.limit_counts = dict(limit_counts)
     num = case.numerics
     t0 = scene.contact_time
@@ -99,7 +102,9 @@ def run_case(case, out_dir, resume=False, progress=None):
         p = np.empty_like(state.rho)
         prm = scene.prm
         pressure_field(prm.eos, state.rho, prm.rho0, prm.c0, prm.gamma, prm.p_back, p)
-        snapshots.write(t_rel, state, p)
+        snapshots.write(t_rel, state, p, {"temperature": state.T, "viscosity": props.mu,
+                                          "conductivity": props.k, "heat_capacity": props.cp,
+                                          "surface_tension": props.sigma})
         meta = {"case_digest": digest, "rows": rows, "snapshots": snapshots.entries,
                 "limit_counts": integ.limit_counts, "wall_time_s": wall_time()}
         save_checkpoint(out / CHECKPOINT, state, meta)

@@ -99,7 +99,8 @@ def impact_scene(case):
                       delta=num.density_diffusion, gravity=gravity, shift=num.shifting, sigma=sigma,
                       contact_angle=wall.contact_angle if phys.surface_tension else None)
     state = ParticleState(x=x, v=np.tile(velocity, (n, 1)), rho=np.full(n, liquid.rho), m=mass,
-                          ids=np.arange(n), wall_x=wall_x, wall_v=np.zeros_like(wall_x), wall_volume=dx ** dim)
+                          ids=np.arange(n), wall_x=wall_x, wall_v=np.zeros_like(wall_x), wall_volume=dx ** dim,
+                          T=np.full(n, liquid.T_K))
     contact_time = gap / (u0 * math.cos(alpha))
     lower = np.full(dim, -half_width)
     upper = np.full(dim, half_width)

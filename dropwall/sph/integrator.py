@@ -11,6 +11,7 @@ last good state in place.
 import numpy as np
 
 from .eos import pressure_field
+from .particle_properties import ParticleProperties
 from .neighbours import Grid, bin_particles, pair_list, transpose_pairs
 from .rates import fluid_rates
 from .shifting import shift_positions
@@ -35,12 +36,17 @@ class Integrator:
     ``containment`` = (lower, upper) arrays per axis: a fluid particle outside them has gone through
     a wall. ``fixed_dt`` (s) replaces the adaptive step when given. ``wall_unit_normal`` (Nw, dim),
     the wall's outward unit normal at each wall particle, is needed when ``prm.wetting`` is on.
+    ``properties`` (particle_properties.ParticleProperties) gives mu and sigma per particle; without
+    it the constants prm.mu and prm.sigma hold for every particle (a synthetic fluid).
     """
 
     def __init__(self, state, prm, periodic=None, coeffs=StepCoefficients(), fixed_dt=None, containment=None,
-                 containment_hint="", wall_unit_normal=None):
+                 containment_hint="", wall_unit_normal=None, properties=None):
         dim = state.dim
         self.prm = prm
+        if properties is not None and properties.table is not None and state.T is None:
+            raise ValueError("tabulated properties need the particle temperatures state.T")
+        self.properties = properties or ParticleProperties.uniform(state.n_fluid, prm.mu, prm.sigma)
         if prm.wetting and wall_unit_normal is None:
             raise ValueError("wetting is on (a contact angle is set) but no wall_unit_normal was given")
         self.wall_unit_normal = np.zeros((state.n_wall, 3))
@@ -90,6 +96,7 @@ class Integrator:
         args = (state.dim, g.origin, g.cell_size, g.ncell, g.box, radius)
         _, order = bin_particles(x, state.dim, g.origin, g.cell_size, g.ncell, g.box)
         state.permute(order)
+        self.properties.update(state.T)
         x = state.x
         capacity = int((2.0 * radius / self.prm.dx) ** state.dim)   # a lattice cube around the ball
         ff = pair_list(x, x, *args, True, capacity)
@@ -110,8 +117,8 @@ class Integrator:
                                state.wall_volume, w.p, w.rho, w.m, w.v_noslip)
         acc = np.empty_like(v)
         drho = np.empty_like(rho)
-        fluid_rates(x, v, rho, p, state.m, state.wall_x, state.wall_v, w.v_noslip, w.rho, w.p, w.m,
-                    ffs, ff, fws, fw, self.box, prm, acc, drho)
+        fluid_rates(x, v, rho, p, state.m, self.properties.mu, state.wall_x, state.wall_v, w.v_noslip, w.rho, w.p,
+                    w.m, ffs, ff, fws, fw, self.box, prm, acc, drho)
         if prm.sigma > 0.0:
             self._add_surface_tension(state, x, rho, lists, acc)
         return acc, drho
@@ -124,8 +131,8 @@ class Integrator:
         normal, wall_gap, wall_dir = np.empty((n, 3)), np.empty(n), np.zeros((n, 3))
         colour_gradient(x, state.m, rho, state.wall_x, w.m, w.rho, self.wall_unit_normal, ffs, ff, fws, fw, self.box,
                         self.prm, normal, wall_gap, wall_dir)
-        surface_tension_acceleration(x, state.m, rho, normal, wall_gap, wall_dir, ffs, ff, self.box, self.prm, acc,
-                                     self.curvature)
+        surface_tension_acceleration(x, state.m, rho, self.properties.sigma, normal, wall_gap, wall_dir, ffs, ff,
+                                     self.box, self.prm, acc, self.curvature)
 
     def _moved(self, x):
         """Largest distance (m, minimum image on periodic axes) of ``x`` from the positions at the last build."""
@@ -177,7 +184,8 @@ class Integrator:
         if self.fixed_dt:
             dt, limit = self.fixed_dt, "fixed"
         else:
-            dt, limit = stable_step(self.prm, self.coeffs, speed_max, max_norm(acc0))
+            dt, limit = stable_step(self.prm, self.coeffs, speed_max, max_norm(acc0), self.properties.mu_max,
+                                    self.properties.sigma_max)
         if t_end - state.t < dt * (1.0 + 1e-9):
             dt, limit = t_end - state.t, "end_time"
         self._check_step(state, dt, limit)

@@ -67,8 +67,8 @@ def artificial_viscosity_term(m_b, alpha, beta, h, c0, rho_a, rho_b, vab_dot_xab
 
 
 @njit(cache=True, inline="always")
-def _pair(prm, fluid_pair, a_rho, a_p_rho2, a_hydro, b_m, b_rho, b_p_rho2, r2, xab_dot_vab, xab_dot_vcont,
-          g_dot_xab):
+def _pair(prm, fluid_pair, a_rho, a_p_rho2, a_hydro, a_mu, b_m, b_rho, b_p_rho2, b_mu, r2, xab_dot_vab,
+          xab_dot_vcont, g_dot_xab):
     """All terms of one pair: (scalar along x_ab, scalar along v_ab, d rho_a/dt contribution).
     ``a_hydro`` = rho_a / c_a^2 (s^2/m^2 kg/m^3) turns g . x_ab into the hydrostatic density difference."""
     h = prm.h
@@ -87,17 +87,17 @@ def _pair(prm, fluid_pair, a_rho, a_p_rho2, a_hydro, b_m, b_rho, b_p_rho2, r2, x
                                              xab_dot_vab, r2_eps, grad)
     along_v = 0.0
     if prm.mu > 0.0:
-        along_v = prm.visc_lattice * laminar_viscosity_term(b_m, prm.mu, prm.mu, a_rho, b_rho, r2_fab, r2_eps)
+        along_v = prm.visc_lattice * laminar_viscosity_term(b_m, a_mu, b_mu, a_rho, b_rho, r2_fab, r2_eps)
     return along_x, along_v, drho
 
 
 @njit(cache=True, inline="always")
-def _neighbour_share(prm, fluid_pair, xa, va, a_rho, a_p_rho2, a_hydro, xs, vs_visc, vs_cont, ms, rhos, p_rho2s, b,
-                     box, no_wrap, g, reach2):
+def _neighbour_share(prm, fluid_pair, xa, va, a_rho, a_p_rho2, a_hydro, a_mu, xs, vs_visc, vs_cont, ms, rhos,
+                     p_rho2s, mus, b, box, no_wrap, g, reach2):
     """Acceleration (three components) and d rho/dt that neighbour ``b`` of the source arrays gives particle
     a; zero beyond the kernel support. ``vs_visc`` is the velocity the viscous terms see, ``vs_cont`` the
     one continuity sees (both the fluid velocity for fluid pairs; Adami's mirrored and real wall
-    velocities for wall pairs)."""
+    velocities for wall pairs); ``mus`` the source viscosities (the wall takes mu_a)."""
     d0, d1, d2 = separation(xa, xs, b, box, prm.dim)
     r2 = d0 * d0 + d1 * d1 + d2 * d2
     if r2 >= reach2 or r2 == 0.0:
@@ -105,15 +105,17 @@ def _neighbour_share(prm, fluid_pair, xa, va, a_rho, a_p_rho2, a_hydro, xs, vs_v
     u0, u1, u2 = separation(va, vs_visc, b, no_wrap, prm.dim)
     c0, c1, c2 = separation(va, vs_cont, b, no_wrap, prm.dim)
     g_dot_x = g[0] * d0 + g[1] * d1 + g[2] * d2 if fluid_pair else 0.0
-    ax, av, dr = _pair(prm, fluid_pair, a_rho, a_p_rho2, a_hydro, ms[b], rhos[b], p_rho2s[b], r2,
+    b_mu = mus[b] if fluid_pair else a_mu
+    ax, av, dr = _pair(prm, fluid_pair, a_rho, a_p_rho2, a_hydro, a_mu, ms[b], rhos[b], p_rho2s[b], b_mu, r2,
                        d0 * u0 + d1 * u1 + d2 * u2, d0 * c0 + d1 * c1 + d2 * c2, g_dot_x)
     return ax * d0 + av * u0, ax * d1 + av * u1, ax * d2 + av * u2, dr
 
 
 @njit(parallel=True, cache=True)
-def fluid_rates(x, v, rho, p, m, xw, vw, vw_noslip, rhow, pw, mw, ff_start, ff, fw_start, fw, box, prm,
+def fluid_rates(x, v, rho, p, m, mu, xw, vw, vw_noslip, rhow, pw, mw, ff_start, ff, fw_start, fw, box, prm,
                 acc, drho):
-    """Fill ``acc`` (m/s^2, shape (N, dim)) and ``drho`` (kg/m^3/s) of the fluid particles.
+    """Fill ``acc`` (m/s^2, shape (N, dim)) and ``drho`` (kg/m^3/s) of the fluid particles; ``mu`` (Pa s)
+    is the viscosity of each fluid particle (prm.mu > 0 switches the viscous term on).
 
     Fluid-wall pairs follow Adami, Hu & Adams 2012 (J. Comput. Phys. 231:7057): the wall's extrapolated
     pressure ``pw`` and density ``rhow`` enter the pressure term, its real velocity ``vw`` the continuity
@@ -139,15 +141,15 @@ def fluid_rates(x, v, rho, p, m, xw, vw, vw_noslip, rhow, pw, mw, ff_start, ff, 
         drho_a = 0.0
         a_hydro = rho[a] / sound_speed_squared(prm.eos, rho[a], prm.rho0, prm.c0, prm.gamma)
         for k in range(ff_start[a], ff_start[a + 1]):
-            s0, s1, s2, dr = _neighbour_share(prm, True, xa, va, rho[a], p_rho2[a], a_hydro, x, v, v, m, rho,
-                                              p_rho2, ff[k], box, no_wrap, g, reach2)
+            s0, s1, s2, dr = _neighbour_share(prm, True, xa, va, rho[a], p_rho2[a], a_hydro, mu[a], x, v, v, m, rho,
+                                              p_rho2, mu, ff[k], box, no_wrap, g, reach2)
             f0 += s0
             f1 += s1
             f2 += s2
             drho_a += dr
         for k in range(fw_start[a], fw_start[a + 1]):
-            s0, s1, s2, dr = _neighbour_share(prm, False, xa, va, rho[a], p_rho2[a], a_hydro, xw, vw_noslip, vw,
-                                              mw, rhow, pw_rho2, fw[k], box, no_wrap, g, reach2)
+            s0, s1, s2, dr = _neighbour_share(prm, False, xa, va, rho[a], p_rho2[a], a_hydro, mu[a], xw, vw_noslip,
+                                              vw, mw, rhow, pw_rho2, mu, fw[k], box, no_wrap, g, reach2)
             f0 += s0
             f1 += s1
             f2 += s2

@@ -6,7 +6,9 @@ import numpy as np
 
 @dataclass
 class ParticleState:
-    """Fluid particles (x, v, rho, m, ids) and static wall particles; ``t`` (s), ``step``."""
+    """Fluid particles (x, v, rho, m, ids, T) and static wall particles; ``t`` (s), ``step``.
+
+    ``T`` (K) is None for a synthetic fluid given by constants (no property tables, no temperature)."""
 
     x: np.ndarray            # (N, dim) positions, m
     v: np.ndarray            # (N, dim) velocities, m/s
@@ -19,6 +21,7 @@ class ParticleState:
     t: float = 0.0
     step: int = 0
     dt_first: float = 0.0    # the first adaptive step (s), reference for the collapse check
+    T: np.ndarray = None     # (N,) temperatures, K
 
     @property
     def dim(self):
@@ -35,17 +38,23 @@ class ParticleState:
     def permute(self, order):
         """Reorder the fluid particles (all per-particle arrays) by ``order``."""
         self.x, self.v, self.rho, self.m, self.ids = (a[order] for a in (self.x, self.v, self.rho, self.m, self.ids))
+        if self.T is not None:
+            self.T = self.T[order]
 
     def arrays(self):
         """Every array and scalar, for checkpoints."""
-        return {"x": self.x, "v": self.v, "rho": self.rho, "m": self.m, "ids": self.ids,
+        data = {"x": self.x, "v": self.v, "rho": self.rho, "m": self.m, "ids": self.ids,
                 "wall_x": self.wall_x, "wall_v": self.wall_v, "wall_volume": self.wall_volume,
                 "t": self.t, "step": self.step, "dt_first": self.dt_first}
+        if self.T is not None:
+            data["T"] = self.T
+        return data
 
     @classmethod
     def from_arrays(cls, data):
         scalars = {"wall_volume": float, "t": float, "step": int, "dt_first": float}
-        kw = {k: (scalars[k](data[k]) if k in scalars else np.array(data[k])) for k in cls.__dataclass_fields__}
+        kw = {k: (scalars[k](data[k]) if k in scalars else np.array(data[k])) for k in cls.__dataclass_fields__
+              if k in data}
         return cls(**kw)
 
 

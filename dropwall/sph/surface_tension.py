@@ -218,8 +218,9 @@ def _contact_ghosts(prm, xa, xb, nb_unit, gap, e, n0, n1, n2, s0, s1, s2, u0, u1
 
 
 @njit(parallel=True, cache=True)
-def surface_tension_acceleration(x, m, rho, normal, wall_gap, wall_dir, ff_start, ff, box, prm, acc, curvature):
-    """Add sigma kappa_a (|n_a| / S) n^_a / rho_a to ``acc`` (m/s^2) for the surface layer; write kappa_a
+def surface_tension_acceleration(x, m, rho, sigma, normal, wall_gap, wall_dir, ff_start, ff, box, prm, acc, curvature):
+    """Add sigma_a kappa_a (|n_a| / S) n^_a / rho_a to ``acc`` (m/s^2) for the surface layer, sigma_a (N/m)
+    the surface tension at particle a (its normal part only: no Marangoni stress); write kappa_a
     (1/m, 0 off the surface layer or where the fit is singular) to ``curvature``."""
     n = x.shape[0]
     dim = prm.dim
@@ -294,7 +295,7 @@ def surface_tension_acceleration(x, m, rho, normal, wall_gap, wall_dir, ff_start
         f1 = n1 - g1 * s1 - g2 * u1
         f2 = n2 - g1 * s2 - g2 * u2
         fn = math.sqrt(f0 * f0 + f1 * f1 + f2 * f2)
-        scale = prm.sigma * kappa * mag / (coverage * rho[a] * fn)
+        scale = sigma[a] * kappa * mag / (coverage * rho[a] * fn)
         acc[a, 0] += scale * f0
         acc[a, 1] += scale * f1
         if dim == 3:

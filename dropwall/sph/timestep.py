@@ -31,13 +31,15 @@ def max_norm(vectors):
     return float(np.sqrt(np.max(np.einsum("ij,ij->i", vectors, vectors))))
 
 
-def stable_step(prm, coeffs, speed_max, accel_max):
-    """Return (dt in s, name of the active limit) for the current state."""
+def stable_step(prm, coeffs, speed_max, accel_max, mu_max, sigma_max):
+    """Return (dt in s, name of the active limit) for the current state; ``mu_max`` (Pa s) and
+    ``sigma_max`` (N/m) are the largest particle viscosity and surface tension (the switches prm.mu
+    and prm.sigma decide whether those limits apply)."""
     limits = {"cfl": coeffs.cfl * prm.h / (prm.c0 + speed_max)}
     if prm.mu > 0.0:
-        limits["viscous"] = coeffs.viscous * prm.h * prm.h * prm.rho0 / prm.mu
+        limits["viscous"] = coeffs.viscous * prm.h * prm.h * prm.rho0 / mu_max
     if prm.sigma > 0.0:
-        limits["capillary"] = coeffs.capillary * math.sqrt(prm.rho0 * prm.h ** 3 / (2.0 * math.pi * prm.sigma))
+        limits["capillary"] = coeffs.capillary * math.sqrt(prm.rho0 * prm.h ** 3 / (2.0 * math.pi * sigma_max))
     if accel_max > 0.0:
         limits["force"] = coeffs.force * math.sqrt(prm.h / accel_max)
     name = min(limits, key=limits.get)
