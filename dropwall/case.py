@@ -12,6 +12,7 @@ import yaml
 
 from . import fluids
 from .materials import available_materials
+from .sph.integrator import SCHEMES
 from .sph.kernels import DEFAULT_KERNEL, KERNEL_IDS
 from .sph.eos import EOS_IDS
 from .units import UnitError, format_si, parse_quantity
@@ -74,6 +75,8 @@ SCHEMA = {
         "artificial_viscosity": Field("float", 0.02, low=0.0, high=1.0, help="Monaghan alpha"),
         "density_diffusion": Field("float", 0.1, low=0.0, high=1.0, help="delta-SPH delta"),
         "shifting": Field("float", 4.0, low=0.0, high=20.0, help="particle-shifting coefficient C (0 = off)"),
+        "time_integration": Field("choice", "predictor-corrector", choices=lambda: list(SCHEMES),
+                                  help="predictor-corrector (two evaluations per step) or leapfrog (one)"),
         "cfl": Field("float", 0.25, low=0.01, high=0.5, low_open=True, help="acoustic CFL number"),
         "domain_radius": Field("float", 4.5, low=1.0, high=20.0, help="wall half-width / D0"),
         "end_time": Field("time", "4 ms", low=0.0, low_open=True, help="simulated time after contact"),

@@ -79,7 +79,7 @@ def run_case(case, out_dir, resume=False, progress=None):
     props = ParticleProperties.from_table(scene.properties.liquid, state.T)
     integ = Integrator(state, scene.prm, coeffs=scene.coeffs, containment=scene.containment,
                        containment_hint=scene.containment_hint, wall_unit_normal=scene.wall_unit_normal,
-                       properties=props)
+                       properties=props, scheme=case.numerics.time_integration)
     integ.limit_counts = dict(limit_counts)
     num = case.numerics
     t0 = scene.contact_time
@@ -120,10 +120,12 @@ def run_case(case, out_dir, resume=False, progress=None):
             t_rel = state.t - t0
             done = state.t >= scene.end_time * (1.0 - 1e-12)
             if t_rel >= next_sample - 1e-12 or done:
-                record(t_rel)
+                with integ.times("diagnostics"):
+                    record(t_rel)
                 next_sample = _next_after(t_rel, num.sample_interval)
             if t_rel >= next_output - 1e-12 or done:
-                snapshot(t_rel)
+                with integ.times("output"):
+                    snapshot(t_rel)
                 next_output = _next_after(t_rel, num.output_interval)
             bar.to(max(t_rel, 0.0) * 1e3)
     except SimulationUnstable as err:
@@ -174,6 +176,7 @@ def _summarise(case, scene, rows, state, integ, status, failure, wall_time_s, st
         "dimension": case.numerics.dimension,
         "particle_steps_per_s": (state.n_fluid * steps_this_run / wall_time_s) if wall_time_s > 0 else None,
         "dt_limit_counts": dict(integ.limit_counts), "sound_speed_m_s": scene.prm.c0,
+        "phase_seconds": dict(integ.times.seconds),
         "max_density_deviation": max(r["max_density_deviation"] for r in rows),
         "liquid": {k: getattr(scene.liquid, k) for k in ("T_K", "p_Pa", "rho", "mu", "sigma")},
         "surface_tension": scene.prm.sigma > 0.0, "contact_angle_deg": case.wall.contact_angle,

@@ -1,4 +1,5 @@
 """A whole run: the files of the run directory, checkpoint/resume, and stopping on instability."""
+import copy
 import json
 
 import numpy as np
@@ -9,7 +10,7 @@ from dropwall import run as run_module
 from dropwall.case import load_case
 from dropwall.paths import CASES
 from dropwall.run import run_case
-from dropwall.sph.integrator import Integrator
+from dropwall.sph.integrator import SCHEMES, Integrator
 from dropwall.sph.state import SimulationUnstable
 
 
@@ -33,7 +34,10 @@ def test_run_directory_contents(small_2d_case, tmp_path):
     assert len(list(tmp_path.glob("fluid_*.vtu"))) == 6     # the start, contact, then every 0.1 ms to 0.4 ms
 
 
-def test_resume_after_a_kill_reproduces_the_uninterrupted_run(small_2d_case, tmp_path, monkeypatch):
+@pytest.mark.parametrize("scheme", SCHEMES)
+def test_resume_after_a_kill_reproduces_the_uninterrupted_run(small_2d_case, tmp_path, monkeypatch, scheme):
+    small_2d_case = copy.deepcopy(small_2d_case)
+    small_2d_case.numerics.time_integration = scheme       # the leapfrog also carries its last rates
     reference = run_case(small_2d_case, tmp_path / "whole", progress=False)
     original = Integrator.step
 
@@ -55,7 +59,7 @@ def test_resume_after_a_kill_reproduces_the_uninterrupted_run(small_2d_case, tmp
 
 
 def test_instability_stops_with_a_diagnosis_and_keeps_the_state(small_2d_case, tmp_path, monkeypatch):
-    original = Integrator._trial_step
+    original = Integrator._predictor_corrector
 
     def poisoned(self, state, t_end, lists):
         out = original(self, state, t_end, lists)
@@ -63,7 +67,7 @@ def test_instability_stops_with_a_diagnosis_and_keeps_the_state(small_2d_case, t
             out[4][0, 0] = np.inf
         return out
 
-    monkeypatch.setattr(Integrator, "_trial_step", poisoned)
+    monkeypatch.setattr(Integrator, "_predictor_corrector", poisoned)
     with pytest.raises(SimulationUnstable, match="non-finite velocity"):
         run_case(small_2d_case, tmp_path, progress=False)
     summary = json.loads((tmp_path / "summary.json").read_text())

@@ -1,9 +1,20 @@
-"""One time step of the weakly compressible SPH system: a second-order predictor-corrector.
+"""One time step of the weakly compressible SPH system, by one of two second-order schemes.
 
-Explicit midpoint (evaluate-predict-evaluate-correct, as in Monaghan 1989, J. Comput. Phys. 82:1):
+``predictor-corrector`` (the default): explicit midpoint, two evaluations of the rates per step
+(evaluate-predict-evaluate-correct, as in Monaghan 1989, J. Comput. Phys. 82:1):
 
     v* = v + dt/2 a(n),  x* = x + dt/2 v,  rho* = rho + dt/2 D(n)
     v' = v + dt a(*),    x' = x + dt (v + v')/2,  rho' = rho + dt D(*)
+
+``leapfrog``: kick-drift-kick (velocity Verlet; Monaghan 2005, Rep. Prog. Phys. 68:1703, Sec. 12;
+Springel 2005, MNRAS 364:1105, Sec. 3.1), one evaluation per step. The rates of the end of a step
+are the first kick of the next; velocity-dependent terms see the predicted v + dt a(n) (Springel's
+predicted velocity), the continuity equation the predicted rho + dt D(n):
+
+    v_h = v + dt/2 a(n),  rho_h = rho + dt/2 D(n),  x' = x + dt v_h
+    a', D' at (x', v + dt a(n), rho + dt D(n));  v' = v_h + dt/2 a',  rho' = rho_h + dt/2 D'
+
+It is second order in dt like the predictor-corrector (tests/test_integrator.py) at half the cost.
 
 The state is only replaced once the new one has passed the checks, so a failing step leaves the
 last good state in place.
@@ -11,6 +22,7 @@ last good state in place.
 import numpy as np
 
 from .eos import pressure_field
+from ..phase_times import PhaseTimes
 from .particle_properties import ParticleProperties
 from .neighbours import Grid, bin_particles, pair_list, transpose_pairs
 from .rates import fluid_rates
@@ -25,6 +37,7 @@ SKIN = 0.3  # neighbour-list margin beyond the kernel support, in units of h
 LOOKAHEAD = 1.5  # rebuild when the farthest move since the build plus this many of the last step's largest
 # moves would pass SKIN/2; a step that still carries a particle beyond SKIN/2 is redone with fresh lists
 DT_COLLAPSE_FRACTION = 1e-3  # dt below this fraction of the first step means the run has broken down
+SCHEMES = ("predictor-corrector", "leapfrog")
 
 
 class Integrator:
@@ -37,13 +50,17 @@ class Integrator:
     a wall. ``fixed_dt`` (s) replaces the adaptive step when given. ``wall_unit_normal`` (Nw, dim),
     the wall's outward unit normal at each wall particle, is needed when ``prm.wetting`` is on.
     ``properties`` (particle_properties.ParticleProperties) gives mu and sigma per particle; without
-    it the constants prm.mu and prm.sigma hold for every particle (a synthetic fluid).
+    it the constants prm.mu and prm.sigma hold for every particle (a synthetic fluid). ``scheme`` is
+    one of SCHEMES (module docstring).
     """
 
     def __init__(self, state, prm, periodic=None, coeffs=StepCoefficients(), fixed_dt=None, containment=None,
-                 containment_hint="", wall_unit_normal=None, properties=None):
+                 containment_hint="", wall_unit_normal=None, properties=None, scheme="predictor-corrector"):
         dim = state.dim
         self.prm = prm
+        if scheme not in SCHEMES:
+            raise ValueError(f"scheme {scheme!r}: allowed {', '.join(SCHEMES)}")
+        self.scheme = scheme
         if properties is not None and properties.table is not None and state.T is None:
             raise ValueError("tabulated properties need the particle temperatures state.T")
         self.properties = properties or ParticleProperties.uniform(state.n_fluid, prm.mu, prm.sigma)
@@ -63,6 +80,7 @@ class Integrator:
         self.containment_hint = containment_hint
         self.walls = WallFields.zeros(state.n_wall, dim)
         self.limit_counts = {}
+        self.times = PhaseTimes()    # wall time per phase (neighbours, each term, integration)
         self._lists = None
         self._x_built = None
         self._last_move = 0.0
@@ -79,8 +97,9 @@ class Integrator:
     def _current_neighbours(self, state):
         """Verlet-list reuse: rebuild only when the next step could carry a particle beyond half the skin."""
         if self._lists is None or (self._moved(state.x) + LOOKAHEAD * self._last_move > 0.5 * SKIN * self.prm.h):
-            self._lists = self._neighbours(state)
-            self._x_built = state.x.copy()
+            with self.times("neighbours"):
+                self._lists = self._neighbours(state)
+                self._x_built = state.x.copy()
         return self._lists
 
     def _neighbours(self, state):
@@ -96,7 +115,8 @@ class Integrator:
         args = (state.dim, g.origin, g.cell_size, g.ncell, g.box, radius)
         _, order = bin_particles(x, state.dim, g.origin, g.cell_size, g.ncell, g.box)
         state.permute(order)
-        self.properties.update(state.T)
+        with self.times("properties"):
+            self.properties.update(state.T)
         x = state.x
         capacity = int((2.0 * radius / self.prm.dx) ** state.dim)   # a lattice cube around the ball
         ff = pair_list(x, x, *args, True, capacity)
@@ -109,16 +129,18 @@ class Integrator:
 
     def _rates(self, state, x, v, rho, lists):
         prm = self.prm
-        p = np.empty_like(rho)
-        pressure_field(prm.eos, rho, prm.rho0, prm.c0, prm.gamma, prm.p_back, p)
         (ffs, ff), (fws, fw), (wfs, wf) = lists
         w = self.walls
-        extrapolate_wall_state(state.wall_x, state.wall_v, w.a, x, v, rho, p, wfs, wf, self.box, prm,
-                               state.wall_volume, w.p, w.rho, w.m, w.v_noslip)
-        acc = np.empty_like(v)
-        drho = np.empty_like(rho)
-        fluid_rates(x, v, rho, p, state.m, self.properties.mu, state.wall_x, state.wall_v, w.v_noslip, w.rho, w.p,
-                    w.m, ffs, ff, fws, fw, self.box, prm, acc, drho)
+        with self.times("walls"):
+            p = np.empty_like(rho)
+            pressure_field(prm.eos, rho, prm.rho0, prm.c0, prm.gamma, prm.p_back, p)
+            extrapolate_wall_state(state.wall_x, state.wall_v, w.a, x, v, rho, p, wfs, wf, self.box, prm,
+                                   state.wall_volume, w.p, w.rho, w.m, w.v_noslip)
+        with self.times("fluid_rates"):
+            acc = np.empty_like(v)
+            drho = np.empty_like(rho)
+            fluid_rates(x, v, rho, p, state.m, self.properties.mu, state.wall_x, state.wall_v, w.v_noslip, w.rho,
+                        w.p, w.m, ffs, ff, fws, fw, self.box, prm, acc, drho)
         if prm.sigma > 0.0:
             self._add_surface_tension(state, x, rho, lists, acc)
         return acc, drho
@@ -128,11 +150,13 @@ class Integrator:
         (ffs, ff), (fws, fw), _ = lists
         w = self.walls
         n = x.shape[0]
-        normal, wall_gap, wall_dir = np.empty((n, 3)), np.empty(n), np.zeros((n, 3))
-        colour_gradient(x, state.m, rho, state.wall_x, w.m, w.rho, self.wall_unit_normal, ffs, ff, fws, fw, self.box,
-                        self.prm, normal, wall_gap, wall_dir)
-        surface_tension_acceleration(x, state.m, rho, self.properties.sigma, normal, wall_gap, wall_dir, ffs, ff,
-                                     self.box, self.prm, acc, self.curvature)
+        with self.times("colour_gradient"):
+            normal, wall_gap, wall_dir = np.empty((n, 3)), np.empty(n), np.zeros((n, 3))
+            colour_gradient(x, state.m, rho, state.wall_x, w.m, w.rho, self.wall_unit_normal, ffs, ff, fws, fw,
+                            self.box, self.prm, normal, wall_gap, wall_dir)
+        with self.times("curvature_csf"):
+            surface_tension_acceleration(x, state.m, rho, self.properties.sigma, normal, wall_gap, wall_dir, ffs, ff,
+                                         self.box, self.prm, acc, self.curvature)
 
     def _moved(self, x):
         """Largest distance (m, minimum image on periodic axes) of ``x`` from the positions at the last build."""
@@ -156,8 +180,10 @@ class Integrator:
         """
         for attempt in range(2):
             lists = self._current_neighbours(state)
-            dt, limit, x_half, x_new, v_new, rho_new = self._trial_step(state, t_end, lists)
-            reach = max(self._moved(x_half), self._moved(x_new))
+            trial = self._leapfrog if self.scheme == "leapfrog" else self._predictor_corrector
+            dt, limit, x_probe, x_new, v_new, rho_new, rates_new = trial(state, t_end, lists)
+            with self.times("checks"):
+                reach = max(self._moved(x_probe), self._moved(x_new))
             if reach <= 0.5 * SKIN * self.prm.h:
                 break
             self._lists = None
@@ -166,10 +192,12 @@ class Integrator:
                 "particle jumped in one step", state.step, state.t,
                 f"a particle moved {reach:.3e} m in one step, more than half the neighbour skin "
                 f"({0.5 * SKIN * self.prm.h:.3e} m): the time step no longer resolves its motion")
-        self._check_new_state(state, x_new, v_new, rho_new)
-        self._last_move = max_norm(x_new - state.x)
-        self._wrap(x_new)
+        with self.times("checks"):
+            self._check_new_state(state, x_new, v_new, rho_new)
+            self._last_move = max_norm(x_new - state.x)
+            self._wrap(x_new)
         state.x, state.v, state.rho = x_new, v_new, rho_new
+        state.rates = rates_new
         state.t += dt
         state.step += 1
         if state.dt_first == 0.0 and limit not in ("end_time", "fixed"):
@@ -177,29 +205,65 @@ class Integrator:
         self.limit_counts[limit] = self.limit_counts.get(limit, 0) + 1
         return dt, limit
 
-    def _trial_step(self, state, t_end, lists):
-        """The predictor-corrector from the current state, without touching it."""
-        acc0, drho0 = self._rates(state, state.x, state.v, state.rho, lists)
-        speed_max = max_norm(state.v)
+    def _choose_step(self, state, t_end, acc0):
+        """(dt, limit name) from the current velocities and the accelerations ``acc0``."""
+        with self.times("integration"):
+            speed_max = max_norm(state.v)
+            accel_max = max_norm(acc0)
         if self.fixed_dt:
             dt, limit = self.fixed_dt, "fixed"
         else:
-            dt, limit = stable_step(self.prm, self.coeffs, speed_max, max_norm(acc0), self.properties.mu_max,
+            dt, limit = stable_step(self.prm, self.coeffs, speed_max, accel_max, self.properties.mu_max,
                                     self.properties.sigma_max)
         if t_end - state.t < dt * (1.0 + 1e-9):
             dt, limit = t_end - state.t, "end_time"
         self._check_step(state, dt, limit)
-        half = 0.5 * dt
-        x_half = state.x + half * state.v
-        acc1, drho1 = self._rates(state, x_half, state.v + half * acc0, state.rho + half * drho0, lists)
-        v_new = state.v + dt * acc1
-        x_new = state.x + half * (state.v + v_new)
-        rho_new = state.rho + dt * drho1
+        return dt, limit, speed_max
+
+    def _shift(self, state, x, rho, lists, speed_max, dt):
         if self.prm.shift > 0.0:
-            shift_positions(x_new, state.m, rho_new, state.wall_x, self.walls.m, self.walls.rho,
-                            lists[0][0], lists[0][1], lists[1][0], lists[1][1], self.box, self.prm,
-                            max(speed_max, max_norm(v_new)), dt)
-        return dt, limit, x_half, x_new, v_new, rho_new
+            with self.times("shifting"):
+                shift_positions(x, state.m, rho, state.wall_x, self.walls.m, self.walls.rho,
+                                lists[0][0], lists[0][1], lists[1][0], lists[1][1], self.box, self.prm,
+                                speed_max, dt)
+
+    def _predictor_corrector(self, state, t_end, lists):
+        """The predictor-corrector from the current state, without touching it."""
+        acc0, drho0 = self._rates(state, state.x, state.v, state.rho, lists)
+        dt, limit, speed_max = self._choose_step(state, t_end, acc0)
+        half = 0.5 * dt
+        with self.times("integration"):
+            x_half = state.x + half * state.v
+            v_half = state.v + half * acc0
+            rho_half = state.rho + half * drho0
+        acc1, drho1 = self._rates(state, x_half, v_half, rho_half, lists)
+        with self.times("integration"):
+            v_new = state.v + dt * acc1
+            x_new = state.x + half * (state.v + v_new)
+            rho_new = state.rho + dt * drho1
+        self._shift(state, x_new, rho_new, lists, max(speed_max, max_norm(v_new)), dt)
+        return dt, limit, x_half, x_new, v_new, rho_new, None
+
+    def _leapfrog(self, state, t_end, lists):
+        """Kick-drift-kick from the current state, without touching it; its first kick reuses the rates
+        the last step ended with (state.rates), which follow the particles through the cell sort."""
+        if state.rates is None:
+            state.rates = self._rates(state, state.x, state.v, state.rho, lists)
+        acc0, drho0 = state.rates
+        dt, limit, speed_max = self._choose_step(state, t_end, acc0)
+        half = 0.5 * dt
+        with self.times("integration"):
+            v_half = state.v + half * acc0
+            rho_half = state.rho + half * drho0
+            x_new = state.x + dt * v_half
+            v_pred = state.v + dt * acc0
+            rho_pred = state.rho + dt * drho0
+        self._shift(state, x_new, rho_pred, lists, max(speed_max, max_norm(v_pred)), dt)
+        acc1, drho1 = self._rates(state, x_new, v_pred, rho_pred, lists)
+        with self.times("integration"):
+            v_new = v_half + half * acc1
+            rho_new = rho_half + half * drho1
+        return dt, limit, x_new, x_new, v_new, rho_new, (acc1, drho1)
 
     # -- checks -----------------------------------------------------------------------------------
     def _check_step(self, state, dt, limit):

@@ -22,6 +22,7 @@ class ParticleState:
     step: int = 0
     dt_first: float = 0.0    # the first adaptive step (s), reference for the collapse check
     T: np.ndarray = None     # (N,) temperatures, K
+    rates: tuple = None      # (acc (N, dim) m/s^2, drho/dt (N,) kg/m^3/s) the last leapfrog step ended with
 
     @property
     def dim(self):
@@ -40,6 +41,8 @@ class ParticleState:
         self.x, self.v, self.rho, self.m, self.ids = (a[order] for a in (self.x, self.v, self.rho, self.m, self.ids))
         if self.T is not None:
             self.T = self.T[order]
+        if self.rates is not None:
+            self.rates = (self.rates[0][order], self.rates[1][order])
 
     def arrays(self):
         """Every array and scalar, for checkpoints."""
@@ -48,6 +51,8 @@ class ParticleState:
                 "t": self.t, "step": self.step, "dt_first": self.dt_first}
         if self.T is not None:
             data["T"] = self.T
+        if self.rates is not None:
+            data["rates_acc"], data["rates_drho"] = self.rates
         return data
 
     @classmethod
@@ -55,6 +60,8 @@ class ParticleState:
         scalars = {"wall_volume": float, "t": float, "step": int, "dt_first": float}
         kw = {k: (scalars[k](data[k]) if k in scalars else np.array(data[k])) for k in cls.__dataclass_fields__
               if k in data}
+        if "rates_acc" in data:
+            kw["rates"] = (np.array(data["rates_acc"]), np.array(data["rates_drho"]))
         return cls(**kw)
 
 
