@@ -102,6 +102,17 @@ def make_app(args, tf, output_dir):
     return app
 
 
+def own_example(nx, tf, output_dir):
+    """PySPH's shipped ``examples/elliptical_drop.py`` application, unmodified (Gaussian kernel,
+    support 3h, h = 1.3 dx, adaptive step with cfl = 0.3 and 50 damping steps), only told where to
+    stop, not to write files, and to run serially."""
+    from pysph.examples.elliptical_drop import EllipticalDrop as ShippedExample
+    app = ShippedExample(fname="elliptical_drop", output_dir=output_dir)
+    app.setup(["--nx", str(nx), "--tf", repr(tf), "--no-openmp", "--disable-output", "--quiet",
+               "--loglevel", "none", "--directory", output_dir])
+    return app
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--nx", type=int, default=40)
@@ -112,14 +123,17 @@ def main():
     parser.add_argument("--alpha", type=float, default=0.1)
     parser.add_argument("--dt", type=float, default=5e-6)
     parser.add_argument("--json", type=Path)
+    parser.add_argument("--own-example", action="store_true",
+                        help="run PySPH's shipped example as it is (ignores --kernel, --hdx, --c0, --alpha, --dt)")
     args = parser.parse_args()
+    build = (lambda tf, d: own_example(args.nx, tf, d)) if args.own_example else (lambda tf, d: make_app(args, tf, d))
 
     with tempfile.TemporaryDirectory() as output_dir:
         start = time.perf_counter()
-        make_app(args, WARMUP_STEPS * args.dt, output_dir).solver.solve(False)
+        build(WARMUP_STEPS * args.dt, output_dir).solver.solve(False)
         compile_and_first_run_s = time.perf_counter() - start
 
-        app = make_app(args, args.tf, output_dir)
+        app = build(args.tf, output_dir)
         start = time.perf_counter()
         app.solver.solve(False)
         wall_time_s = time.perf_counter() - start
@@ -134,15 +148,16 @@ def main():
     result = {
         "code": "pysph",
         "pysph_version": pysph.__version__,
-        "kernel": KERNELS[args.kernel].__name__,
+        "setup": "shipped example" if args.own_example else "matched scheme",
+        "kernel": "Gaussian" if args.own_example else KERNELS[args.kernel].__name__,
         "nx": args.nx,
-        "hdx": args.hdx,
-        "c0": args.c0,
-        "alpha": args.alpha,
+        "hdx": 1.3 if args.own_example else args.hdx,
+        "c0": 1400.0 if args.own_example else args.c0,
+        "alpha": 0.1 if args.own_example else args.alpha,
         "particles": particles,
         "steps": steps,
         "tf": args.tf,
-        "dt": args.dt,
+        "dt": None if args.own_example else args.dt,
         "wall_time_s": wall_time_s,
         "compile_and_first_run_s": compile_and_first_run_s,
         "particle_steps_per_s": particles * steps / wall_time_s,

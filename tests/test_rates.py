@@ -91,7 +91,8 @@ def test_pressure_gradient_is_exact_for_a_hydrostatic_field_on_the_lattice(dim):
     state = ParticleState(x=x, v=np.zeros_like(x), rho=rho, m=rho * dx ** dim, ids=np.arange(n),
                           wall_x=np.zeros((0, dim)), wall_v=np.zeros((0, dim)), wall_volume=dx ** dim)
     prm = make_params(dim, "wendland_c2", dx, 1.3, rho0, 20.0)
-    (ffs, ff), (fws, fw), _ = Integrator(state, prm)._current_neighbours(state)   # sorts the particles
+    lists = Integrator(state, prm)._current_neighbours(state)   # sorts the particles
+    (ffs, ff), (fws, fw) = lists.ff, lists.fw
     p = 1.0e3 - rho0 * g * state.x[:, -1]
     acc, drho = np.empty_like(x), np.empty(n)
     empty = np.zeros((0, dim))

@@ -19,12 +19,14 @@ It is second order in dt like the predictor-corrector (tests/test_integrator.py)
 The state is only replaced once the new one has passed the checks, so a failing step leaves the
 last good state in place.
 """
+from typing import NamedTuple
+
 import numpy as np
 
 from .eos import pressure_field
 from ..phase_times import PhaseTimes
 from .particle_properties import ParticleProperties
-from .neighbours import Grid, bin_particles, pair_list, transpose_pairs
+from .neighbours import Grid, bin_particles, pair_list_binned, transpose_pairs
 from .rates import fluid_rates
 from .shifting import shift_positions
 from .state import SimulationUnstable, WallFields
@@ -33,11 +35,21 @@ from .timestep import StepCoefficients, max_norm, stable_step
 from .walls import extrapolate_wall_state
 from .kernels import SUPPORT_RADIUS
 
-SKIN = 0.3  # neighbour-list margin beyond the kernel support, in units of h
+SKIN = 0.8  # neighbour-list margin beyond the kernel support, in units of h
 LOOKAHEAD = 1.5  # rebuild when the farthest move since the build plus this many of the last step's largest
 # moves would pass SKIN/2; a step that still carries a particle beyond SKIN/2 is redone with fresh lists
 DT_COLLAPSE_FRACTION = 1e-3  # dt below this fraction of the first step means the run has broken down
 SCHEMES = ("predictor-corrector", "leapfrog")
+
+
+class NeighbourLists(NamedTuple):
+    """Pair lists of one build, each (start, neighbours) in compressed-row form, and the wall particles
+    with fluid in reach."""
+
+    ff: tuple
+    fw: tuple
+    wf: tuple
+    active_walls: np.ndarray
 
 
 class Integrator:
@@ -78,15 +90,13 @@ class Integrator:
         self.fixed_dt = fixed_dt
         self.containment = containment
         self.containment_hint = containment_hint
-        self.walls = WallFields.zeros(state.n_wall, dim)
+        self.walls = WallFields.at_rest(state.wall_v, prm, state.wall_volume)
         self.limit_counts = {}
         self.times = PhaseTimes()    # wall time per phase (neighbours, each term, integration)
         self._lists = None
+        self._wall_bins = None
         self._x_built = None
         self._last_move = 0.0
-        if state.n_wall:
-            self.wall_lower = state.wall_x.min(axis=0)
-            self.wall_upper = state.wall_x.max(axis=0)
 
     # -- evaluation -------------------------------------------------------------------------------
     def invalidate_neighbours(self):
@@ -102,40 +112,54 @@ class Integrator:
                 self._x_built = state.x.copy()
         return self._lists
 
+    def _search_grid(self, lower, upper, dim):
+        """Cells of edge (2 + SKIN) h over [lower, upper], periodic axes over their whole box."""
+        lower = lower.copy()
+        periodic = self.box[:dim] > 0.0
+        lower[periodic] = self.periodic_lower[:dim][periodic]
+        return Grid(lower, upper, (SUPPORT_RADIUS + SKIN) * self.prm.h, self.box[:dim])
+
+    def _bin_walls(self, state):
+        """The wall particles never move: they are binned once, on a grid of their own."""
+        g = self._search_grid(state.wall_x.min(axis=0), state.wall_x.max(axis=0), state.dim)
+        start, order = bin_particles(state.wall_x, state.dim, g.origin, g.cell_size, g.ncell, g.box)
+        return g, start, order
+
     def _neighbours(self, state):
-        """Sort the fluid by cell (memory locality), then build fluid-fluid, fluid-wall, wall-fluid lists."""
-        x = state.x
-        lower, upper = x.min(axis=0), x.max(axis=0)
-        if state.n_wall:
-            lower, upper = np.minimum(lower, self.wall_lower), np.maximum(upper, self.wall_upper)
-        periodic = self.box[:state.dim] > 0.0
-        lower[periodic] = self.periodic_lower[:state.dim][periodic]
+        """Sort the fluid by cell (memory locality), then build fluid-fluid, fluid-wall and wall-fluid
+        lists and the wall particles with fluid in reach (the only ones the walls update)."""
+        dim = state.dim
         radius = (SUPPORT_RADIUS + SKIN) * self.prm.h
-        g = Grid(lower, upper, radius, self.box[:state.dim])
-        args = (state.dim, g.origin, g.cell_size, g.ncell, g.box, radius)
-        _, order = bin_particles(x, state.dim, g.origin, g.cell_size, g.ncell, g.box)
+        g = self._search_grid(state.x.min(axis=0), state.x.max(axis=0), dim)
+        cell_start, order = bin_particles(state.x, dim, g.origin, g.cell_size, g.ncell, g.box)
         state.permute(order)
         with self.times("properties"):
             self.properties.update(state.T)
         x = state.x
-        capacity = int((2.0 * radius / self.prm.dx) ** state.dim)   # a lattice cube around the ball
-        ff = pair_list(x, x, *args, True, capacity)
-        near = np.flatnonzero(np.all((state.wall_x >= x.min(axis=0) - radius) &
-                                     (state.wall_x <= x.max(axis=0) + radius), axis=1))
-        fw_start, fw_local = pair_list(x, state.wall_x[near], *args, False, capacity)
-        fw = (fw_start, near[fw_local])
+        sorted_order = np.arange(state.n_fluid)          # the fluid is now in cell order
+        ff = pair_list_binned(x, x, cell_start, sorted_order, dim, g.origin, g.cell_size, g.ncell, g.box, radius,
+                              True)
+        if state.n_wall:
+            if self._wall_bins is None:
+                self._wall_bins = self._bin_walls(state)
+            wg, wall_start, wall_order = self._wall_bins
+            fw = pair_list_binned(x, state.wall_x, wall_start, wall_order, dim, wg.origin, wg.cell_size, wg.ncell,
+                                  wg.box, radius, False)
+        else:
+            fw = (np.zeros(state.n_fluid + 1, dtype=np.int64), np.zeros(0, dtype=np.int32))
         wf = transpose_pairs(fw[0], fw[1], state.n_wall)
-        return ff, fw, wf
+        active_walls = np.flatnonzero(np.diff(wf[0]) > 0)
+        return NeighbourLists(ff, fw, wf, active_walls)
 
     def _rates(self, state, x, v, rho, lists):
         prm = self.prm
-        (ffs, ff), (fws, fw), (wfs, wf) = lists
+        (ffs, ff), (fws, fw), (wfs, wf) = lists.ff, lists.fw, lists.wf
         w = self.walls
         with self.times("walls"):
             p = np.empty_like(rho)
             pressure_field(prm.eos, rho, prm.rho0, prm.c0, prm.gamma, prm.p_back, p)
-            extrapolate_wall_state(state.wall_x, state.wall_v, w.a, x, v, rho, p, wfs, wf, self.box, prm,
-                                   state.wall_volume, w.p, w.rho, w.m, w.v_noslip)
+            extrapolate_wall_state(state.wall_x, state.wall_v, w.a, x, v, rho, p, wfs, wf, lists.active_walls,
+                                   self.box, prm, state.wall_volume, w.p, w.rho, w.m, w.v_noslip)
         with self.times("fluid_rates"):
             acc = np.empty_like(v)
             drho = np.empty_like(rho)
@@ -147,7 +171,7 @@ class Integrator:
 
     def _add_surface_tension(self, state, x, rho, lists, acc):
         """CSF acceleration of the surface layer, with the static contact angle at the walls (surface_tension.py)."""
-        (ffs, ff), (fws, fw), _ = lists
+        (ffs, ff), (fws, fw) = lists.ff, lists.fw
         w = self.walls
         n = x.shape[0]
         with self.times("colour_gradient"):
@@ -183,7 +207,7 @@ class Integrator:
             trial = self._leapfrog if self.scheme == "leapfrog" else self._predictor_corrector
             dt, limit, x_probe, x_new, v_new, rho_new, rates_new = trial(state, t_end, lists)
             with self.times("checks"):
-                reach = max(self._moved(x_probe), self._moved(x_new))
+                reach = self._moved(x_new) if x_probe is x_new else max(self._moved(x_probe), self._moved(x_new))
             if reach <= 0.5 * SKIN * self.prm.h:
                 break
             self._lists = None
@@ -224,7 +248,7 @@ class Integrator:
         if self.prm.shift > 0.0:
             with self.times("shifting"):
                 shift_positions(x, state.m, rho, state.wall_x, self.walls.m, self.walls.rho,
-                                lists[0][0], lists[0][1], lists[1][0], lists[1][1], self.box, self.prm,
+                                lists.ff[0], lists.ff[1], lists.fw[0], lists.fw[1], self.box, self.prm,
                                 speed_max, dt)
 
     def _predictor_corrector(self, state, t_end, lists):

@@ -141,42 +141,49 @@ def _scan_cells(xt, i, xs, start, order, dim, origin, cell_size, ncell, box, rad
 
 
 @njit(parallel=True, cache=True)
-def _fill_capped(xt, xs, start_src, order, dim, origin, cell_size, ncell, box, radius2, same_set, capacity):
-    """One scan writing up to ``capacity`` neighbours per target into a dense buffer; returns it and the
-    true counts (a count above ``capacity`` means the buffer overflowed for that target)."""
-    nt = xt.shape[0]
-    buffer = np.empty((nt, capacity), dtype=np.int64)
-    counts = np.empty(nt, dtype=np.int64)
-    for i in prange(nt):
+def _count(xt, xs, start_src, order, dim, origin, cell_size, ncell, box, radius2, same_set, counts):
+    """First pass: the number of sources within the radius of each target."""
+    empty = np.empty(0, dtype=np.int32)
+    for i in prange(xt.shape[0]):
         counts[i] = _scan_cells(xt, i, xs, start_src, order, dim, origin, cell_size, ncell, box, radius2,
-                                same_set, buffer[i], 0)
-    return buffer, counts
+                                same_set, empty, 0)
+
+
+@njit(parallel=True, cache=True)
+def _fill(xt, xs, start_src, order, dim, origin, cell_size, ncell, box, radius2, same_set, start, nbr):
+    """Second pass: write each target's sources into its slice start[i]:start[i+1] of ``nbr``."""
+    for i in prange(xt.shape[0]):
+        _scan_cells(xt, i, xs, start_src, order, dim, origin, cell_size, ncell, box, radius2, same_set,
+                    nbr[start[i]:start[i + 1]], 0)
 
 
 @njit(cache=True)
-def pair_list(xt, xs, dim, origin, cell_size, ncell, box, radius, same_set, capacity):
-    """Neighbours of every target ``xt[i]`` among sources ``xs`` within ``radius`` (m).
+def pair_list_binned(xt, xs, start_src, order, dim, origin, cell_size, ncell, box, radius, same_set):
+    """Neighbours of every target ``xt[i]`` among sources ``xs``, already binned (``start_src``,
+    ``order`` from :func:`bin_particles` on the grid given), within ``radius`` (m).
 
     ``same_set``: targets and sources are the same array, so a particle is not its own neighbour.
-    ``capacity``: expected largest neighbour count; the scan is repeated once with the true maximum
-    if it was too small. Returns (start[n_targets + 1], neighbours) in compressed-row form.
+    Two passes, count then fill, so the lists take exactly 4 bytes per pair and no scratch buffer.
+    Targets outside the grid are clamped to its edge cells, which holds every source in their reach.
+    Returns (start[n_targets + 1] int64, neighbours int32) in compressed-row form.
     """
-    start_src, order = bin_particles(xs, dim, origin, cell_size, ncell, box)
     radius2 = radius * radius
     nt = xt.shape[0]
-    buffer, counts = _fill_capped(xt, xs, start_src, order, dim, origin, cell_size, ncell, box, radius2,
-                                  same_set, capacity)
-    largest = counts.max() if nt > 0 else 0
-    if largest > capacity:
-        buffer, counts = _fill_capped(xt, xs, start_src, order, dim, origin, cell_size, ncell, box, radius2,
-                                      same_set, largest)
+    counts = np.empty(nt, dtype=np.int64)
+    _count(xt, xs, start_src, order, dim, origin, cell_size, ncell, box, radius2, same_set, counts)
     start = np.zeros(nt + 1, dtype=np.int64)
     for i in range(nt):
         start[i + 1] = start[i] + counts[i]
-    nbr = np.empty(start[nt], dtype=np.int64)
-    for i in range(nt):
-        nbr[start[i]:start[i + 1]] = buffer[i, :counts[i]]
+    nbr = np.empty(start[nt], dtype=np.int32)
+    _fill(xt, xs, start_src, order, dim, origin, cell_size, ncell, box, radius2, same_set, start, nbr)
     return start, nbr
+
+
+@njit(cache=True)
+def pair_list(xt, xs, dim, origin, cell_size, ncell, box, radius, same_set):
+    """:func:`pair_list_binned` after binning the sources on the grid given."""
+    start_src, order = bin_particles(xs, dim, origin, cell_size, ncell, box)
+    return pair_list_binned(xt, xs, start_src, order, dim, origin, cell_size, ncell, box, radius, same_set)
 
 
 @njit(cache=True)
@@ -188,7 +195,7 @@ def transpose_pairs(start, nbr, n_sources):
     for s in range(n_sources):
         count[s + 1] += count[s]
     fill = count[:-1].copy()
-    out = np.empty(nbr.shape[0], dtype=np.int64)
+    out = np.empty(nbr.shape[0], dtype=np.int32)
     for t in range(start.shape[0] - 1):
         for k in range(start[t], start[t + 1]):
             s = nbr[k]

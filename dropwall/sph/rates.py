@@ -11,7 +11,7 @@ from numba import njit, prange
 
 from .eos import sound_speed_squared
 from .kernels import kernel_dwdq
-from .neighbours import separation
+from .neighbours import minimum_image
 from .params import LAPLACIAN_EPS
 
 
@@ -92,22 +92,34 @@ def _pair(prm, fluid_pair, a_rho, a_p_rho2, a_hydro, a_mu, b_m, b_rho, b_p_rho2,
 
 
 @njit(cache=True, inline="always")
-def _neighbour_share(prm, fluid_pair, xa, va, a_rho, a_p_rho2, a_hydro, a_mu, xs, vs_visc, vs_cont, ms, rhos,
-                     p_rho2s, mus, b, box, no_wrap, g, reach2):
+def _neighbour_share(prm, fluid_pair, xa0, xa1, xa2, va0, va1, va2, a_rho, a_p_rho2, a_hydro, a_mu, xs, vs_visc,
+                     vs_cont, ms, rhos, p_rho2s, mus, b, box, g, reach2):
     """Acceleration (three components) and d rho/dt that neighbour ``b`` of the source arrays gives particle
-    a; zero beyond the kernel support. ``vs_visc`` is the velocity the viscous terms see, ``vs_cont`` the
-    one continuity sees (both the fluid velocity for fluid pairs; Adami's mirrored and real wall
-    velocities for wall pairs); ``mus`` the source viscosities (the wall takes mu_a)."""
-    d0, d1, d2 = separation(xa, xs, b, box, prm.dim)
+    a at (xa0, xa1, xa2) with velocity (va0, va1, va2); zero beyond the kernel support. ``vs_visc`` is the
+    velocity the viscous terms see, ``vs_cont`` the one continuity sees (both the fluid velocity for fluid
+    pairs; Adami's mirrored and real wall velocities for wall pairs); ``mus`` the source viscosities (the
+    wall takes mu_a)."""
+    d0 = minimum_image(xa0 - xs[b, 0], box[0])
+    d1 = minimum_image(xa1 - xs[b, 1], box[1])
+    d2 = minimum_image(xa2 - xs[b, 2], box[2]) if prm.dim == 3 else 0.0
     r2 = d0 * d0 + d1 * d1 + d2 * d2
     if r2 >= reach2 or r2 == 0.0:
         return 0.0, 0.0, 0.0, 0.0
-    u0, u1, u2 = separation(va, vs_visc, b, no_wrap, prm.dim)
-    c0, c1, c2 = separation(va, vs_cont, b, no_wrap, prm.dim)
-    g_dot_x = g[0] * d0 + g[1] * d1 + g[2] * d2 if fluid_pair else 0.0
-    b_mu = mus[b] if fluid_pair else a_mu
+    u0 = va0 - vs_visc[b, 0]
+    u1 = va1 - vs_visc[b, 1]
+    u2 = va2 - vs_visc[b, 2] if prm.dim == 3 else 0.0
+    xab_dot_vab = d0 * u0 + d1 * u1 + d2 * u2
+    if fluid_pair:
+        xab_dot_vcont = xab_dot_vab
+        g_dot_x = g[0] * d0 + g[1] * d1 + g[2] * d2
+        b_mu = mus[b]
+    else:
+        c2 = va2 - vs_cont[b, 2] if prm.dim == 3 else 0.0
+        xab_dot_vcont = d0 * (va0 - vs_cont[b, 0]) + d1 * (va1 - vs_cont[b, 1]) + d2 * c2
+        g_dot_x = 0.0
+        b_mu = a_mu
     ax, av, dr = _pair(prm, fluid_pair, a_rho, a_p_rho2, a_hydro, a_mu, ms[b], rhos[b], p_rho2s[b], b_mu, r2,
-                       d0 * u0 + d1 * u1 + d2 * u2, d0 * c0 + d1 * c1 + d2 * c2, g_dot_x)
+                       xab_dot_vab, xab_dot_vcont, g_dot_x)
     return ax * d0 + av * u0, ax * d1 + av * u1, ax * d2 + av * u2, dr
 
 
@@ -126,30 +138,28 @@ def fluid_rates(x, v, rho, p, m, mu, xw, vw, vw_noslip, rhow, pw, mw, ff_start, 
     dim = prm.dim
     reach2 = (2.0 * prm.h) ** 2
     g = np.array([prm.gx, prm.gy, prm.gz])
-    no_wrap = np.zeros(3)
     p_rho2 = p / (rho * rho)
     pw_rho2 = pw / (rhow * rhow)
     for a in prange(n):
-        xa = np.zeros(3)
-        va = np.zeros(3)
-        for d in range(dim):
-            xa[d] = x[a, d]
-            va[d] = v[a, d]
+        xa0, xa1 = x[a, 0], x[a, 1]
+        va0, va1 = v[a, 0], v[a, 1]
+        xa2 = x[a, 2] if dim == 3 else 0.0
+        va2 = v[a, 2] if dim == 3 else 0.0
         f0 = 0.0
         f1 = 0.0
         f2 = 0.0
         drho_a = 0.0
         a_hydro = rho[a] / sound_speed_squared(prm.eos, rho[a], prm.rho0, prm.c0, prm.gamma)
         for k in range(ff_start[a], ff_start[a + 1]):
-            s0, s1, s2, dr = _neighbour_share(prm, True, xa, va, rho[a], p_rho2[a], a_hydro, mu[a], x, v, v, m, rho,
-                                              p_rho2, mu, ff[k], box, no_wrap, g, reach2)
+            s0, s1, s2, dr = _neighbour_share(prm, True, xa0, xa1, xa2, va0, va1, va2, rho[a], p_rho2[a], a_hydro,
+                                              mu[a], x, v, v, m, rho, p_rho2, mu, ff[k], box, g, reach2)
             f0 += s0
             f1 += s1
             f2 += s2
             drho_a += dr
         for k in range(fw_start[a], fw_start[a + 1]):
-            s0, s1, s2, dr = _neighbour_share(prm, False, xa, va, rho[a], p_rho2[a], a_hydro, mu[a], xw, vw_noslip,
-                                              vw, mw, rhow, pw_rho2, mu, fw[k], box, no_wrap, g, reach2)
+            s0, s1, s2, dr = _neighbour_share(prm, False, xa0, xa1, xa2, va0, va1, va2, rho[a], p_rho2[a], a_hydro,
+                                              mu[a], xw, vw_noslip, vw, mw, rhow, pw_rho2, mu, fw[k], box, g, reach2)
             f0 += s0
             f1 += s1
             f2 += s2

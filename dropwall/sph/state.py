@@ -3,6 +3,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from .eos import density
+
 
 @dataclass
 class ParticleState:
@@ -76,8 +78,12 @@ class WallFields:
     a: np.ndarray = field(default=None)
 
     @classmethod
-    def zeros(cls, n, dim):
-        return cls(np.zeros(n), np.zeros(n), np.zeros(n), np.zeros((n, dim)), np.zeros((n, dim)))
+    def at_rest(cls, wall_v, prm, wall_volume):
+        """Walls with no fluid in reach: the background pressure, its density, their own velocity."""
+        n, dim = wall_v.shape
+        rho = density(prm.eos, prm.p_back, prm.rho0, prm.c0, prm.gamma, prm.p_back)
+        return cls(np.full(n, prm.p_back), np.full(n, rho), np.full(n, rho * wall_volume), wall_v.copy(),
+                   np.zeros((n, dim)))
 
 
 class SimulationUnstable(RuntimeError):

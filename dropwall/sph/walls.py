@@ -12,18 +12,19 @@ from .neighbours import minimum_image
 
 
 @njit(parallel=True, cache=True)
-def extrapolate_wall_state(xw, vw, aw, x, v, rho, p, wf_start, wf, box, prm, vol_w, pw, rhow, mw, vw_noslip):
+def extrapolate_wall_state(xw, vw, aw, x, v, rho, p, wf_start, wf, active, box, prm, vol_w, pw, rhow, mw, vw_noslip):
     """Fill wall pressure ``pw`` (Pa), density ``rhow``, mass ``mw = rhow * vol_w`` and no-slip velocity.
 
     Adami et al. 2012, Eq. (27): p_w = [sum_f p_f W_wf + (g - a_w) . sum_f rho_f x_wf W_wf] / sum_f W_wf,
-    Eq. (22)-(23): v~_w = 2 v_w - sum_f v_f W_wf / sum_f W_wf. A wall particle with no fluid in reach
-    keeps the background pressure and its own velocity. Distances use the minimum image on periodic
+    Eq. (22)-(23): v~_w = 2 v_w - sum_f v_f W_wf / sum_f W_wf. Only the wall particles in ``active``
+    (those with fluid in the lists) are updated: no pair loop reads the others. One whose fluid is just
+    beyond the kernel support keeps the background pressure and its own velocity. Distances use the minimum image on periodic
     axes (``box``), like every pair loop.
     """
-    nw = xw.shape[0]
     dim = prm.dim
     h = prm.h
-    for w in prange(nw):
+    for i in prange(active.shape[0]):
+        w = active[i]
         sum_w = 0.0
         sum_p = 0.0
         sum_rho_gx = 0.0

@@ -35,7 +35,8 @@ QUICK_RESOLUTION = 10
 
 def surface_layer(integ, state):
     """Boolean mask of the fluid particles in the surface layer (surface_tension.SURFACE_NORMAL_MIN)."""
-    (ffs, ff), (fws, fw), _ = integ._current_neighbours(state)
+    lists = integ._current_neighbours(state)
+    (ffs, ff), (fws, fw) = lists.ff, lists.fw
     n = state.n_fluid
     normal, gap, direction = np.empty((n, 3)), np.empty(n), np.zeros((n, 3))
     colour_gradient(state.x, state.m, state.rho, state.wall_x, integ.walls.m, integ.walls.rho, integ.wall_unit_normal,
