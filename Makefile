@@ -21,4 +21,7 @@ validate: $(VENV)/.installed
 	$(PY) -m pytest -q -m slow
 
 benchmark: $(VENV)/.installed
-	$(PY) benchmarks/elliptical_drop_vs_pysph.py
+	$(PY) -m pip install -q -e '.[benchmark]'
+	$(VENV)/bin/dropwall bench pair-loop
+	$(VENV)/bin/dropwall bench impact-3d
+	$(VENV)/bin/dropwall bench elliptical-drop --vs pysph

@@ -185,7 +185,8 @@ def measure(n_target, dim, threads, steps=10, repeats=5):
             "particle_steps_per_s": n / per_step}
 
 
-def run(threads_list=(1, 2), sizes=((2, 100_000), (3, 100_000))):
-    """The bare-loop table for each (dim, N) and thread count."""
+def run(threads=(1, 2), quick=False):
+    """The bare-loop table in 2-D and 3-D (about 10^5 particles; 2*10^4 with ``quick``) per thread count."""
+    n = 20_000 if quick else 100_000
     return {"what": __doc__.split("\n\n")[0], "kernel": "hyperbolic", "smoothing_ratio": SMOOTHING_RATIO,
-            "rows": [measure(n, dim, t) for dim, n in sizes for t in threads_list]}
+            "rows": [measure(n, dim, t) for dim in (2, 3) for t in threads]}

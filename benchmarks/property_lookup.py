@@ -1,6 +1,6 @@
 """Figures of the property tables: build time, interpolation error, lookup cost, thermo-CoolProp disagreement.
 
-    NUMBA_NUM_THREADS=1 python benchmarks/property_lookup.py      # writes benchmarks/results/property-lookup.json
+    dropwall bench property-lookup --threads 1      # writes benchmarks/results/property-lookup.json
 
 * build time: each liquid with air at 1, 5 and 20 bar (below p_c), a fresh (uncached) build, best of 3,
   plus the first build in the process (CoolProp fluid loading, numba cache load);
@@ -12,12 +12,9 @@
 * thermo-CoolProp: the relative deviation of CoolProp from thermo's independent correlations
   (dropwall.fluids.THERMO_METHODS) at 24 degC, the normal boiling point minus 5 K and midway, 1 atm.
 """
-import json
 import math
-import platform
 import time
 import warnings
-from pathlib import Path
 
 import numpy as np
 import numba
@@ -27,7 +24,6 @@ from dropwall import fluids as F
 from dropwall import property_tables as pt
 from dropwall.sph.particle_properties import ParticleProperties
 
-RESULTS = Path(__file__).parent / "results" / "property-lookup.json"
 BAR = 1e5
 PARTICLES = 1_000_000
 
@@ -166,23 +162,15 @@ def thermo_vs_coolprop():
     return table
 
 
-def main():
+def run(threads=(1,), quick=False):
+    """All four figures (``quick``: the same, it takes seconds); lookups on ``threads[0]`` threads."""
+    numba.set_num_threads(threads[0])
+    warnings.filterwarnings("ignore", message="The 'float_precision' argument is deprecated")
     rng = np.random.default_rng(2024)
-    result = {
-        "machine": f"{platform.processor() or platform.machine()}, python {platform.python_version()}",
+    return {
         "build_time": build_times(),
         "interpolation_error": interpolation_errors(rng),
         "lookup_cost": lookup_cost(rng),
         "core_refresh": core_refresh(rng),
         "thermo_vs_coolprop_percent": thermo_vs_coolprop(),
     }
-    RESULTS.write_text(json.dumps(result, indent=1, allow_nan=False) + "\n")
-    print(json.dumps({k: result[k] for k in ("build_time", "lookup_cost", "core_refresh")}, indent=1))
-    for name, e in result["interpolation_error"].items():
-        print(f"{name:10s} {e['worst_relative_error']:.2e}  ({e['case']})")
-    print(f"written {RESULTS}")
-
-
-if __name__ == "__main__":
-    warnings.filterwarnings("ignore", message="The 'float_precision' argument is deprecated")
-    main()

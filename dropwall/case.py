@@ -12,6 +12,7 @@ import yaml
 
 from . import fluids
 from .materials import available_materials
+from .property_tables import build_property_tables
 from .sph.integrator import SCHEMES
 from .sph.kernels import DEFAULT_KERNEL, KERNEL_IDS
 from .sph.eos import EOS_IDS
@@ -268,16 +269,24 @@ def _check_range(key, given, si, f, unit):
         raise CaseError(f"{key} = {shown}: must be {allowed} {unit}".rstrip())
 
 
+def _boiling_point(fluid, gas, p):
+    """T_sat (K) at ``p`` from the case's property tables (cached, so the run reuses them); None where
+    the pressure admits no liquid, which check_liquid then explains."""
+    if not fluid.p_triple < p < fluid.p_critical:
+        return None
+    return build_property_tables(fluid.name, gas, p).T_sat_K
+
+
 def _check_consistency(values):
     drop, ambient, num = values["drop"], values["ambient"], values["numerics"]
-    fluid = fluids.load_fluid(drop["fluid"])
+    fluid, p = fluids.load_fluid(drop["fluid"]), ambient["pressure"]
     try:
-        fluid.check_liquid(drop["temperature"], ambient["pressure"])
+        fluid.check_liquid(drop["temperature"], p, T_sat=_boiling_point(fluid, ambient["gas"], p))
     except fluids.PropertyError as err:
         raise CaseError(f"drop.temperature = {drop['temperature']:g} K at ambient.pressure = "
                         f"{ambient['pressure']:g} Pa: {err}") from None
     try:
-        fluids.load_gas(ambient["gas"]).state(ambient["temperature"], ambient["pressure"])
+        fluids.load_gas(ambient["gas"]).check_state(ambient["temperature"], p)
     except fluids.PropertyError as err:
         raise CaseError(f"ambient = {ambient['gas']} at {ambient['temperature']:g} K, "
                         f"{ambient['pressure']:g} Pa: {err}") from None

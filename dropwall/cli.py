@@ -33,6 +33,13 @@ def _parser():
     fl.add_argument("--json", action="store_true",
                     help="print one JSON object (SI units; null where a branch does not exist)")
     fl.add_argument("--out", default=None, help="plot file (default fluid-NAME.png in the current directory)")
+    be = sub.add_parser("bench", help="run a benchmark, write benchmarks/results/NAME.json")
+    be.add_argument("name", help="pair-loop, impact-3d, elliptical-drop or property-lookup")
+    be.add_argument("--threads", type=int, nargs="+", default=None, metavar="N",
+                    help="numba thread counts to measure (default: 1 and all cores)")
+    be.add_argument("--vs", default=None, metavar="CODE", help="run the peer code side by side (pysph)")
+    be.add_argument("--pysph-python", default=None, metavar="PATH", help="the Python that has PySPH")
+    be.add_argument("--quick", action="store_true", help="small sizes, one repeat (a smoke check)")
     return parser
 
 
@@ -47,7 +54,28 @@ def main(argv=None):
         return _run(args)
     if args.command == "fluid":
         return _fluid(args)
+    if args.command == "bench":
+        return _bench(args)
     return _validate(args)
+
+
+def _bench(args):
+    import os
+
+    import numba
+
+    from .bench import BenchError, run_benchmark
+    cores = numba.config.NUMBA_NUM_THREADS
+    threads = args.threads or sorted({1, min(cores, os.cpu_count() or 1)})
+    bad = [t for t in threads if not 1 <= t <= cores]
+    if bad:
+        return _fail(f"--threads {bad[0]}: allowed 1 to {cores} (numba's thread pool on this machine)", EXIT_INPUT)
+    try:
+        _, path = run_benchmark(args.name, threads, quick=args.quick, vs=args.vs, pysph_python=args.pysph_python)
+    except BenchError as err:
+        return _fail(str(err), EXIT_INPUT)
+    print(f"written {path}")
+    return 0
 
 
 def _run(args):

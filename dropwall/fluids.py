@@ -29,12 +29,13 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, fields
+from functools import lru_cache
 from pathlib import Path
 
 import numpy as np
 import yaml
-from CoolProp.CoolProp import PropsSI, get_fluid_param_string
 
+from . import table_cache
 from .paths import PROPERTIES as PROPERTIES_DIR
 FLUID_CARDS = PROPERTIES_DIR / "fluids"
 GAS_CARDS = PROPERTIES_DIR / "gases"
@@ -164,10 +165,11 @@ class Fluid(_Card):
                 f"{_fmt_p(self.p_triple)} (triple point) < p < {_fmt_p(self.p_critical)} (critical point)")
         return self._query("T_sat", "T", "P", p, "Q", 0.0)
 
-    def check_liquid(self, T: float, p: float) -> None:
+    def check_liquid(self, T: float, p: float, T_sat: float | None = None) -> None:
         """Raise PropertyError unless (T [K], p [Pa]) is a liquid state:
-        p_triple < p < p_critical and T_triple < T < T_sat(p) (< T_critical)."""
-        self._check_liquid(T, p)
+        p_triple < p < p_critical and T_triple < T < T_sat(p) (< T_critical). ``T_sat`` [K], when the
+        caller has it (from the tables), saves the CoolProp query."""
+        self._check_liquid(T, p, T_sat=T_sat)
 
     def liquid(self, T: float, p: float) -> LiquidState:
         """Liquid properties at T [K], p [Pa]; see LiquidState. Refuses non-liquid states."""
@@ -231,7 +233,8 @@ class Fluid(_Card):
             "rho_v_sat": q("rho_v_sat", "D", "T", T, "Q", 1.0),
         }
 
-    def _check_liquid(self, T: float, p: float, closed: bool = False) -> tuple[float, float, float]:
+    def _check_liquid(self, T: float, p: float, closed: bool = False,
+                      T_sat: float | None = None) -> tuple[float, float, float]:
         """Checked (T, p, T_sat(p)); ``closed`` also admits the ends T = T_triple and T = T_sat(p)."""
         T = _positive_input(self.name, "temperature", T, "K")
         p = _positive_input(self.name, "pressure", p, "Pa")
@@ -243,7 +246,7 @@ class Fluid(_Card):
             raise PropertyError(
                 f"{self.name}: pressure {_fmt_p(p)} is below the triple-point pressure of {self.name} "
                 f"({_fmt_p(self.p_triple)}): a liquid drop needs p > p_triple")
-        T_sat = self.T_sat(p)
+        T_sat = self.T_sat(p) if T_sat is None else T_sat
         le = "<=" if closed else "<"
         allowed = f"a liquid drop at {_fmt_p(p)} needs {self.T_triple:.2f} K {le} T {le} {T_sat:.2f} K"
         if T >= self.T_critical:
@@ -291,6 +294,10 @@ class Gas(_Card):
             "cp": q("cp", "C", "T", T, "P", p),
         }
 
+    def check_state(self, T: float, p: float) -> None:
+        """Raise PropertyError unless (T [K], p [Pa]) is in the ambient-gas range (no property query)."""
+        self._check_state(T, p)
+
     def _check_state(self, T: float, p: float) -> tuple[float, float]:
         T = _positive_input(self.name, "temperature", T, "K")
         p = _positive_input(self.name, "pressure", p, "Pa")
@@ -315,18 +322,33 @@ def available_gases() -> list[str]:
 
 
 def load_fluid(name: str) -> Fluid:
-    """Load and check the liquid card ``name`` (see available_fluids())."""
-    card = _read_card(FLUID_CARDS, "fluid", name, _quantities(LiquidState))
-    const = _constants(card, ("Tcrit", "pcrit", "Ttriple", "ptriple", "Tmax"))
-    return Fluid(**card, T_critical=const[0], p_critical=const[1], T_triple=const[2], p_triple=const[3],
-                 T_max=const[4])
+    """Load and check the liquid card ``name`` (see available_fluids()); cached in the process and on
+    disk (table_cache.py), keyed by the card's bytes."""
+    return _load_card(Fluid, FLUID_CARDS, name, _card_bytes(FLUID_CARDS, name))
 
 
 def load_gas(name: str) -> Gas:
-    """Load and check the gas card ``name`` (see available_gases())."""
-    card = _read_card(GAS_CARDS, "gas", name, _quantities(GasState))
-    const = _constants(card, ("Tcrit", "Tmax", "pmax"))
-    return Gas(**card, T_critical=const[0], T_max=const[1], p_max=const[2])
+    """Load and check the gas card ``name`` (see available_gases()); cached like load_fluid."""
+    return _load_card(Gas, GAS_CARDS, name, _card_bytes(GAS_CARDS, name))
+
+
+def _card_bytes(directory: Path, name: str) -> bytes:
+    path = directory / f"{name}.yaml"
+    return path.read_bytes() if path.is_file() else b""
+
+
+@lru_cache(maxsize=None)
+def _load_card(kind, directory: Path, name: str, card_bytes: bytes):
+    def build():
+        if kind is Fluid:
+            card = _read_card(directory, "fluid", name, _quantities(LiquidState))
+            const = _constants(card, ("Tcrit", "pcrit", "Ttriple", "ptriple", "Tmax"))
+            return Fluid(**card, T_critical=const[0], p_critical=const[1], T_triple=const[2], p_triple=const[3],
+                         T_max=const[4])
+        card = _read_card(directory, "gas", name, _quantities(GasState))
+        const = _constants(card, ("Tcrit", "Tmax", "pmax"))
+        return Gas(**card, T_critical=const[0], T_max=const[1], p_max=const[2])
+    return table_cache.cached((kind.__name__, str(directory), name, card_bytes), build)[0]
 
 
 # Independent correlations for the cross-check, by thermo method name (none is a CoolProp or REFPROP
@@ -458,6 +480,19 @@ def _as_list(name: str, key: str, value) -> list:
     if not isinstance(value, list) or not value:
         raise PropertyError(f"{name}: {key} must be a non-empty list; got {value!r}")
     return value
+
+
+def PropsSI(*args):  # noqa: N802 (CoolProp's name)
+    """CoolProp.CoolProp.PropsSI, imported on first use: the import takes 2 s and 70 MB, which a run whose
+    tables come from the cache (property_tables.py) never pays."""
+    from CoolProp.CoolProp import PropsSI as props_si
+    return props_si(*args)
+
+
+def get_fluid_param_string(*args):
+    """CoolProp.CoolProp.get_fluid_param_string, imported on first use (see PropsSI)."""
+    from CoolProp.CoolProp import get_fluid_param_string as param_string
+    return param_string(*args)
 
 
 def _constants(card: dict, keys: tuple[str, ...]) -> list[float]:

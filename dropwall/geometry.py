@@ -9,7 +9,7 @@ def lattice_in_ball(diameter, dx, dim, centre):
 
     The lattice is offset by dx/2 so that it is symmetric about the centre in every axis.
     """
-    n = int(math.ceil(diameter / dx)) + 1
+    n = int(math.ceil(0.5 * diameter / dx)) + 1     # ticks cover the radius and one spacing more
     ticks = (np.arange(-n, n) + 0.5) * dx
     grids = np.meshgrid(*([ticks] * dim), indexing="ij")
     points = np.column_stack([g.ravel() for g in grids])

@@ -42,14 +42,15 @@ from __future__ import annotations
 import math
 import time
 import warnings
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from functools import lru_cache
+from importlib.metadata import version
 from typing import NamedTuple
 
-import CoolProp
 import numpy as np
 from numba import njit
 
+from . import table_cache
 from .fluids import Fluid, Gas, PropertyError, PropertyWarning, load_fluid, load_gas
 
 R_GAS = 8.314462618  # J/mol/K, molar gas constant (CODATA 2018)
@@ -224,7 +225,8 @@ class PropertyTables:
 
     fluid, gas: the cards; pressure_Pa: the case pressure; T_sat_K: boiling point at it;
     interpolation_error: column -> largest relative lookup error found at the cell midpoints;
-    notes: the warnings issued while building; build_time_s: wall time of the build.
+    notes: the warnings issued while building; build_time_s: wall time of the build; from_cache: this
+    copy was read from the disk cache (table_cache.py) rather than built.
     """
 
     fluid: Fluid
@@ -237,6 +239,7 @@ class PropertyTables:
     interpolation_error: dict
     notes: tuple
     build_time_s: float
+    from_cache: bool = False
 
     def check_liquid_temperatures(self, T) -> None:
         """Refuse liquid temperatures T [K] at or below T_triple or at or above T_critical (PropertyError);
@@ -270,7 +273,7 @@ class PropertyTables:
 
     def sources(self) -> dict:
         """Column (and mixture rule) -> where its values come from: provider, model and citations."""
-        coolprop = f"CoolProp {CoolProp.__version__} (HEOS)"
+        coolprop = f"CoolProp {version('CoolProp')} (HEOS)"
 
         def card(card, quantity, note=""):
             source = card.source_of(quantity)
@@ -309,7 +312,7 @@ class PropertyTables:
             "tables": {"liquid": extent(self.liquid), "saturation": extent(self.saturation),
                        "gas": extent(self.gas_side)},
             "interpolation_error": dict(self.interpolation_error),
-            "notes": list(self.notes),
+            "notes": list(self.notes), "build_time_s": self.build_time_s, "from_cache": self.from_cache,
             "sources": self.sources(),
         }
 
@@ -318,9 +321,24 @@ class PropertyTables:
 def build_property_tables(fluid: str, gas: str, pressure_Pa: float, T_gas_max_K: float | None = None,
                           points: int = TABLE_POINTS) -> PropertyTables:
     """The tables for a drop of ``fluid`` in ambient ``gas`` at ``pressure_Pa`` [Pa] (card names as in a
-    case), the gas table up to ``T_gas_max_K`` [K] (default: the EOS limits). Cached: a case builds once.
+    case), the gas table up to ``T_gas_max_K`` [K] (default: the EOS limits). Cached in the process and
+    on disk (table_cache.py): a case builds once; a cached build re-issues its warnings.
 
     Raises PropertyError where the case has no liquid drop (p >= p_c, p <= p_triple)."""
+    request = (fluid, gas, float(pressure_Pa), T_gas_max_K, points)
+    key = table_cache.cache_key(*request)
+    tables = table_cache.load(key)
+    if isinstance(tables, PropertyTables):
+        for note in tables.notes:
+            warnings.warn(f"{fluid} in {gas} at {float(pressure_Pa):g} Pa: {note}", PropertyWarning, stacklevel=2)
+        return replace(tables, from_cache=True)
+    tables = _build(*request)
+    table_cache.store(key, tables)
+    return tables
+
+
+def _build(fluid, gas, pressure_Pa, T_gas_max_K, points) -> PropertyTables:
+    """build_property_tables without the caches."""
     start = time.perf_counter()
     liquid_card, gas_card = load_fluid(fluid), load_gas(gas)
     T_sat = liquid_card.T_sat(pressure_Pa)          # refuses p outside (p_triple, p_c) with a clear message
@@ -355,7 +373,7 @@ def build_property_tables(fluid: str, gas: str, pressure_Pa: float, T_gas_max_K:
                            errors, notes)
     gas_side = _tabulate(GAS_COLUMNS, gas_values, T_lo, T_gas_hi, points, errors, notes)
     for note in notes:
-        warnings.warn(f"{fluid} in {gas} at {p:g} Pa: {note}", PropertyWarning, stacklevel=2)
+        warnings.warn(f"{fluid} in {gas} at {p:g} Pa: {note}", PropertyWarning, stacklevel=3)
     return PropertyTables(liquid_card, gas_card, p, T_sat, liquid, saturation, gas_side, errors, tuple(notes),
                           time.perf_counter() - start)
 

@@ -5,11 +5,11 @@ import math
 import platform
 import sys
 import time
+from importlib.metadata import version
 from pathlib import Path
 
 import numba
 import numpy as np
-import pandas as pd
 
 from . import __version__
 from .diagnostics import classify_regime, impact_diagnostics
@@ -29,10 +29,8 @@ class ResumeError(RuntimeError):
 
 def versions():
     """Versions of the code and the libraries that produced a result."""
-    import cantera
-    import CoolProp
     return {"dropwall": __version__, "python": platform.python_version(), "numpy": np.__version__,
-            "numba": numba.__version__, "CoolProp": CoolProp.__version__, "cantera": cantera.__version__}
+            "numba": numba.__version__, "CoolProp": version("CoolProp"), "cantera": version("cantera")}
 
 
 def _case_digest(resolved):
@@ -60,6 +58,15 @@ class _Progress:
             self.bar.close()
 
 
+def integrator_for(case, scene, state):
+    """The integrator of an impact case for ``state`` (the scene's, or one resumed from a checkpoint),
+    with per-particle properties from the case's tables at the particle temperatures."""
+    return Integrator(state, scene.prm, coeffs=scene.coeffs, containment=scene.containment,
+                      containment_hint=scene.containment_hint, wall_unit_normal=scene.wall_unit_normal,
+                      properties=ParticleProperties.from_table(scene.properties.liquid, state.T),
+                      scheme=case.numerics.time_integration)
+
+
 def run_case(case, out_dir, resume=False, progress=None):
     """Run ``case`` into ``out_dir``; returns the summary dict. Raises SimulationUnstable after
     writing what it had (time series, summary with the cause, ``last_good.vtu``)."""
@@ -76,10 +83,8 @@ def run_case(case, out_dir, resume=False, progress=None):
     else:
         case.write_resolved(out / "case.resolved.yaml")
         write_points_vtu(out / "wall.vtu", scene.state.wall_x, {})
-    props = ParticleProperties.from_table(scene.properties.liquid, state.T)
-    integ = Integrator(state, scene.prm, coeffs=scene.coeffs, containment=scene.containment,
-                       containment_hint=scene.containment_hint, wall_unit_normal=scene.wall_unit_normal,
-                       properties=props, scheme=case.numerics.time_integration)
+    integ = integrator_for(case, scene, state)
+    props = integ.properties
     integ.limit_counts = dict(limit_counts)
     num = case.numerics
     t0 = scene.contact_time
@@ -191,6 +196,7 @@ def _summarise(case, scene, rows, state, integ, status, failure, wall_time_s, st
 
 
 def _write_results(out, rows, summary):
+    import pandas as pd    # on use: it is not needed to start a run
     frame = pd.DataFrame(rows)
     frame.to_csv(out / "timeseries.csv", index=False)
     (out / "summary.json").write_text(json.dumps(summary, indent=2))

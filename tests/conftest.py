@@ -1,9 +1,17 @@
-"""Shared fixtures: small, fast particle sets."""
+"""Shared fixtures: small, fast particle sets; a property-table cache of the session's own."""
+import os
+
 import numpy as np
 import pytest
 
 from dropwall.case import load_case
 from dropwall.paths import CASES
+
+
+@pytest.fixture(scope="session", autouse=True)
+def table_cache_of_the_session(tmp_path_factory):
+    """Tests build their tables into a fresh disk cache, not the user's (dropwall/table_cache.py)."""
+    os.environ["DROPWALL_CACHE_DIR"] = str(tmp_path_factory.mktemp("dropwall-cache"))
 
 
 @pytest.fixture

@@ -271,3 +271,37 @@ def test_cli_fluid_bad_input_exits_2_with_one_line(args, message, capsys):
     assert main(args) == 2
     err = capsys.readouterr().err
     assert message in err and err.count("\n") == 1
+
+
+def test_tables_come_back_from_the_disk_cache_without_coolprop(monkeypatch, tmp_path):
+    """A second process (here: an emptied in-process cache) reads the tables from disk, equal to the
+    built ones, without evaluating a property; another pressure or a changed card is a miss."""
+    monkeypatch.setenv("DROPWALL_CACHE_DIR", str(tmp_path))
+    pt.build_property_tables.cache_clear()
+    built = pt.build_property_tables("water", "air", 2 * BAR)
+    pt.build_property_tables.cache_clear()
+
+    def no_coolprop(*args):
+        raise AssertionError("CoolProp was called on a cache hit")
+    monkeypatch.setattr(F, "PropsSI", no_coolprop)
+    cached = pt.build_property_tables("water", "air", 2 * BAR)
+    assert cached.from_cache and not built.from_cache
+    for name in ("liquid", "saturation", "gas_side"):
+        np.testing.assert_array_equal(getattr(cached, name).values, getattr(built, name).values)
+    assert cached.fluid == built.fluid and cached.T_sat_K == built.T_sat_K
+    with pytest.raises(AssertionError, match="cache hit"):
+        pt.build_property_tables("water", "air", 3 * BAR)      # a miss: it must build, so it calls CoolProp
+    assert pt.table_cache.cache_key("water", "air", 2 * BAR, None, 500) != pt.table_cache.cache_key(
+        "water", "air", 2 * BAR, None, 501)
+    pt.build_property_tables.cache_clear()
+
+
+def test_an_unreadable_cache_entry_is_rebuilt(monkeypatch, tmp_path):
+    monkeypatch.setenv("DROPWALL_CACHE_DIR", str(tmp_path))
+    key = pt.table_cache.cache_key("water", "air", 2 * BAR, None, pt.TABLE_POINTS)
+    (tmp_path / "property-tables").mkdir()
+    (tmp_path / "property-tables" / f"{key}.pickle").write_bytes(b"not a pickle")
+    pt.build_property_tables.cache_clear()
+    tables = pt.build_property_tables("water", "air", 2 * BAR)
+    assert not tables.from_cache and tables.liquid.values.shape[1] >= pt.TABLE_POINTS
+    pt.build_property_tables.cache_clear()

@@ -72,8 +72,9 @@ def _pair(prm, fluid_pair, a_rho, a_p_rho2, a_hydro, a_mu, b_m, b_rho, b_p_rho2,
     """All terms of one pair: (scalar along x_ab, scalar along v_ab, d rho_a/dt contribution).
     ``a_hydro`` = rho_a / c_a^2 (s^2/m^2 kg/m^3) turns g . x_ab into the hydrostatic density difference."""
     h = prm.h
+    inv_h = 1.0 / h
     r = math.sqrt(r2)
-    fab = kernel_dwdq(prm.kernel, r / h, prm.kernel_norm) / (h * r)
+    fab = kernel_dwdq(prm.kernel, r * inv_h, prm.kernel_norm) * inv_h / r
     r2_fab = r2 * fab
     r2_eps = r2 + LAPLACIAN_EPS * h * h
     grad = fab * prm.grad_lattice        # first-derivative terms use the lattice-calibrated gradient

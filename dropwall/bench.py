@@ -1,0 +1,60 @@
+"""``dropwall bench NAME``: run one benchmark of the repository's benchmarks/ folder and write
+benchmarks/results/NAME.json (NAME-quick.json with ``quick``), stamped with the machine and versions."""
+import importlib
+import json
+import os
+import platform
+import subprocess
+import sys
+import time
+
+from .paths import ROOT
+from .run import versions
+
+BENCHMARKS = ROOT / "benchmarks"
+RESULTS = BENCHMARKS / "results"
+MODULES = {"pair-loop": "pair_loop", "impact-3d": "impact_3d", "elliptical-drop": "elliptical_drop",
+           "property-lookup": "property_lookup"}
+PYSPH_BENCHMARKS = ("elliptical-drop",)
+
+
+class BenchError(ValueError):
+    """A benchmark request that cannot run as asked (names what and why)."""
+
+
+def find_pysph_python(given):
+    """The Python that has PySPH: ``given``, else this environment's own."""
+    python = given or sys.executable
+    try:
+        found = subprocess.run([python, "-c", "import pysph"], capture_output=True).returncode == 0
+    except OSError:
+        found = False
+    if not found:
+        raise BenchError(f"--vs pysph: no PySPH in {python}; install it with pip install -e '.[benchmark]' "
+                         "or name its Python with --pysph-python PATH")
+    return python
+
+
+def run_benchmark(name, threads, quick=False, vs=None, pysph_python=None):
+    """Run benchmark ``name`` with each thread count in ``threads``; returns (result, path written)."""
+    if name not in MODULES:
+        raise BenchError(f"benchmark {name!r}: allowed {', '.join(MODULES)}")
+    if vs not in (None, "pysph"):
+        raise BenchError(f"--vs {vs!r}: allowed pysph")
+    if vs and name not in PYSPH_BENCHMARKS:
+        raise BenchError(f"--vs pysph: only {', '.join(PYSPH_BENCHMARKS)} has a PySPH peer")
+    options = {}
+    if name in PYSPH_BENCHMARKS:
+        options = {"vs": vs, "pysph_python": find_pysph_python(pysph_python) if vs else None}
+    sys.path.insert(0, str(BENCHMARKS))
+    module = importlib.import_module(MODULES[name])
+    start = time.perf_counter()
+    result = module.run(threads=tuple(threads), quick=quick, **options)
+    result = {"benchmark": name, "quick": quick,
+              "machine": {"cpu": platform.processor() or platform.machine(), "cores": os.cpu_count(),
+                          "python": platform.python_version()},
+              "versions": versions(), "benchmark_wall_time_s": time.perf_counter() - start, **result}
+    RESULTS.mkdir(parents=True, exist_ok=True)
+    path = RESULTS / (f"{name}-quick.json" if quick else f"{name}.json")
+    path.write_text(json.dumps(result, indent=1, allow_nan=False) + "\n")
+    return result, path
