@@ -89,6 +89,7 @@ def worker(target, threads, steps, repeats, scheme):
         interactions.append(_pairs_within(state.x, state.x, *lists.ff, reach2)
                             + _pairs_within(state.x, state.wall_x, *lists.fw, reach2))
     evaluations = integ.times.calls["fluid_rates"] / steps_done
+    peak_stepping_mb = _rss_mb()
     # diagnostics and output, once each, timed as the run loop would time them
     with integ.times("diagnostics"):
         impact_diagnostics(state.x, state.v, state.m, scene.dx, scene.diameter)
@@ -114,7 +115,7 @@ def worker(target, threads, steps, repeats, scheme):
         "evaluations_per_step": evaluations,
         "interactions_per_evaluation": pairs, "mean_neighbours": pairs / n,
         "interactions_per_s_per_core": pairs * evaluations / per_step / threads,
-        "peak_rss_mb": peak_mb, "rss_after_imports_mb": rss_imports,
+        "peak_rss_mb": peak_mb, "peak_rss_stepping_mb": peak_stepping_mb, "rss_after_imports_mb": rss_imports,
         "bytes_per_particle": peak_mb * 2 ** 20 / (n + nw),
         "bytes_per_fluid_particle": peak_mb * 2 ** 20 / n,
         "phase_fraction": {k: v / total_stepping for k, v in sorted(stepping.items(), key=lambda kv: -kv[1])},

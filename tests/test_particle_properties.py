@@ -88,8 +88,7 @@ def test_surface_tension_uses_each_particles_sigma():
         state = _state(x, rho0, dx, T)
         integ = Integrator(state, prm, properties=properties)
         lists = integ._current_neighbours(state)
-        acc = np.zeros((len(x), 2))
-        integ._add_surface_tension(state, state.x, state.rho, lists, acc)
+        acc, _ = integ._rates(state, state.x, state.v, state.rho, lists)   # p = 0 at rho0: only the CSF acts
         order = np.argsort(state.ids)
         return acc[order], state.T[order]
 

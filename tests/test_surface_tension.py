@@ -25,11 +25,8 @@ def _forces(x, prm, periodic=None, wall_x=None, contact=False):
         normal[:, -1] = 1.0
     integ = Integrator(st, prm, periodic=periodic, wall_unit_normal=normal)
     lists = integ._current_neighbours(st)
-    integ.walls.rho[:] = prm.rho0
-    integ.walls.m[:] = prm.rho0 * prm.dx ** dim
-    acc = np.zeros((n, dim))
-    integ._add_surface_tension(st, st.x, st.rho, lists, acc)
-    return st.x, acc, integ.curvature
+    acc, _ = integ._rates(st, st.x, st.v, st.rho, lists)   # at rho0, p = 0 and the walls take rho0:
+    return st.x, acc, integ.curvature                          # the surface tension is all there is
 
 
 def _film():

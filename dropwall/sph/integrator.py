@@ -30,7 +30,7 @@ from .neighbours import Grid, bin_particles, pair_list_binned, transpose_pairs
 from .rates import fluid_rates
 from .shifting import shift_positions
 from .state import SimulationUnstable, WallFields
-from .surface_tension import colour_gradient, surface_tension_acceleration
+from .surface_tension import surface_tension_acceleration
 from .timestep import StepCoefficients, max_norm, stable_step
 from .walls import extrapolate_wall_state
 from .kernels import SUPPORT_RADIUS
@@ -82,6 +82,11 @@ class Integrator:
         if wall_unit_normal is not None:
             self.wall_unit_normal[:, :dim] = wall_unit_normal
         self.curvature = np.zeros(state.n_fluid)     # kappa (1/m) of the last evaluation, for output
+        # the colour gradient of the last evaluation (fluid_rates): n (1/m), height above the nearest wall (m)
+        # and that wall's unit normal; filled only with surface tension on
+        self.normal = np.zeros((state.n_fluid, 3))
+        self.wall_gap = np.full(state.n_fluid, np.inf)
+        self.wall_dir = np.zeros((state.n_fluid, 3))
         self.box = np.zeros(3)
         self.periodic_lower = np.zeros(3)
         if periodic is not None:
@@ -108,6 +113,7 @@ class Integrator:
         """Verlet-list reuse: rebuild only when the next step could carry a particle beyond half the skin."""
         if self._lists is None or (self._moved(state.x) + LOOKAHEAD * self._last_move > 0.5 * SKIN * self.prm.h):
             with self.times("neighbours"):
+                self._lists = None                  # the old lists go before the new ones are built
                 self._lists = self._neighbours(state)
                 self._x_built = state.x.copy()
         return self._lists
@@ -164,23 +170,13 @@ class Integrator:
             acc = np.empty_like(v)
             drho = np.empty_like(rho)
             fluid_rates(x, v, rho, p, state.m, self.properties.mu, state.wall_x, state.wall_v, w.v_noslip, w.rho,
-                        w.p, w.m, ffs, ff, fws, fw, self.box, prm, acc, drho)
+                        w.p, w.m, self.wall_unit_normal, ffs, ff, fws, fw, self.box, prm, acc, drho, self.normal,
+                        self.wall_gap, self.wall_dir)
         if prm.sigma > 0.0:
-            self._add_surface_tension(state, x, rho, lists, acc)
+            with self.times("curvature_csf"):
+                surface_tension_acceleration(x, state.m, rho, self.properties.sigma, self.normal, self.wall_gap,
+                                             self.wall_dir, ffs, ff, self.box, self.prm, acc, self.curvature)
         return acc, drho
-
-    def _add_surface_tension(self, state, x, rho, lists, acc):
-        """CSF acceleration of the surface layer, with the static contact angle at the walls (surface_tension.py)."""
-        (ffs, ff), (fws, fw) = lists.ff, lists.fw
-        w = self.walls
-        n = x.shape[0]
-        with self.times("colour_gradient"):
-            normal, wall_gap, wall_dir = np.empty((n, 3)), np.empty(n), np.zeros((n, 3))
-            colour_gradient(x, state.m, rho, state.wall_x, w.m, w.rho, self.wall_unit_normal, ffs, ff, fws, fw,
-                            self.box, self.prm, normal, wall_gap, wall_dir)
-        with self.times("curvature_csf"):
-            surface_tension_acceleration(x, state.m, rho, self.properties.sigma, normal, wall_gap, wall_dir, ffs, ff,
-                                         self.box, self.prm, acc, self.curvature)
 
     def _moved(self, x):
         """Largest distance (m, minimum image on periodic axes) of ``x`` from the positions at the last build."""

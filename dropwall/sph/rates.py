@@ -69,7 +69,8 @@ def artificial_viscosity_term(m_b, alpha, beta, h, c0, rho_a, rho_b, vab_dot_xab
 @njit(cache=True, inline="always")
 def _pair(prm, fluid_pair, a_rho, a_p_rho2, a_hydro, a_mu, b_m, b_rho, b_p_rho2, b_mu, r2, xab_dot_vab,
           xab_dot_vcont, g_dot_xab):
-    """All terms of one pair: (scalar along x_ab, scalar along v_ab, d rho_a/dt contribution).
+    """All terms of one pair: (scalar along x_ab, scalar along v_ab, d rho_a/dt contribution, and
+    fab = (dW/dr)/r for the colour gradient).
     ``a_hydro`` = rho_a / c_a^2 (s^2/m^2 kg/m^3) turns g . x_ab into the hydrostatic density difference."""
     h = prm.h
     inv_h = 1.0 / h
@@ -89,14 +90,15 @@ def _pair(prm, fluid_pair, a_rho, a_p_rho2, a_hydro, a_mu, b_m, b_rho, b_p_rho2,
     along_v = 0.0
     if prm.mu > 0.0:
         along_v = prm.visc_lattice * laminar_viscosity_term(b_m, a_mu, b_mu, a_rho, b_rho, r2_fab, r2_eps)
-    return along_x, along_v, drho
+    return along_x, along_v, drho, fab
 
 
 @njit(cache=True, inline="always")
 def _neighbour_share(prm, fluid_pair, xa0, xa1, xa2, va0, va1, va2, a_rho, a_p_rho2, a_hydro, a_mu, xs, vs_visc,
                      vs_cont, ms, rhos, p_rho2s, mus, b, box, g, reach2):
     """Acceleration (three components) and d rho/dt that neighbour ``b`` of the source arrays gives particle
-    a at (xa0, xa1, xa2) with velocity (va0, va1, va2); zero beyond the kernel support. ``vs_visc`` is the
+    a at (xa0, xa1, xa2) with velocity (va0, va1, va2), then V_b (dW/dr)/r (the colour-gradient weight
+    along x_ab), x_ab and r^2; zeros and r^2 = inf beyond the kernel support. ``vs_visc`` is the
     velocity the viscous terms see, ``vs_cont`` the one continuity sees (both the fluid velocity for fluid
     pairs; Adami's mirrored and real wall velocities for wall pairs); ``mus`` the source viscosities (the
     wall takes mu_a)."""
@@ -105,7 +107,7 @@ def _neighbour_share(prm, fluid_pair, xa0, xa1, xa2, va0, va1, va2, a_rho, a_p_r
     d2 = minimum_image(xa2 - xs[b, 2], box[2]) if prm.dim == 3 else 0.0
     r2 = d0 * d0 + d1 * d1 + d2 * d2
     if r2 >= reach2 or r2 == 0.0:
-        return 0.0, 0.0, 0.0, 0.0
+        return 0.0, 0.0, 0.0, 0.0, 0.0, d0, d1, d2, np.inf
     u0 = va0 - vs_visc[b, 0]
     u1 = va1 - vs_visc[b, 1]
     u2 = va2 - vs_visc[b, 2] if prm.dim == 3 else 0.0
@@ -119,16 +121,22 @@ def _neighbour_share(prm, fluid_pair, xa0, xa1, xa2, va0, va1, va2, a_rho, a_p_r
         xab_dot_vcont = d0 * (va0 - vs_cont[b, 0]) + d1 * (va1 - vs_cont[b, 1]) + d2 * c2
         g_dot_x = 0.0
         b_mu = a_mu
-    ax, av, dr = _pair(prm, fluid_pair, a_rho, a_p_rho2, a_hydro, a_mu, ms[b], rhos[b], p_rho2s[b], b_mu, r2,
-                       xab_dot_vab, xab_dot_vcont, g_dot_x)
-    return ax * d0 + av * u0, ax * d1 + av * u1, ax * d2 + av * u2, dr
+    ax, av, dr, fab = _pair(prm, fluid_pair, a_rho, a_p_rho2, a_hydro, a_mu, ms[b], rhos[b], p_rho2s[b], b_mu, r2,
+                            xab_dot_vab, xab_dot_vcont, g_dot_x)
+    return ax * d0 + av * u0, ax * d1 + av * u1, ax * d2 + av * u2, dr, fab * ms[b] / rhos[b], d0, d1, d2, r2
 
 
 @njit(parallel=True, cache=True)
-def fluid_rates(x, v, rho, p, m, mu, xw, vw, vw_noslip, rhow, pw, mw, ff_start, ff, fw_start, fw, box, prm,
-                acc, drho):
+def fluid_rates(x, v, rho, p, m, mu, xw, vw, vw_noslip, rhow, pw, mw, wall_unit_normal, ff_start, ff, fw_start, fw,
+                box, prm, acc, drho, normal, wall_gap, wall_dir):
     """Fill ``acc`` (m/s^2, shape (N, dim)) and ``drho`` (kg/m^3/s) of the fluid particles; ``mu`` (Pa s)
     is the viscosity of each fluid particle (prm.mu > 0 switches the viscous term on).
+
+    With surface tension on (prm.sigma > 0) the same pass fills the colour gradient of
+    surface_tension.py: ``normal`` (N, 3), 1/m, n_a = sum_b V_b grad_a W_ab over fluid and wall
+    neighbours, and from the nearest wall particle w in reach ``wall_gap`` (m) = (x_a - x_w) . e_w - dx/2,
+    the height above the wall surface (inf with no wall in reach), and ``wall_dir`` = e_w, the wall's
+    unit normal ``wall_unit_normal[w]``.
 
     Fluid-wall pairs follow Adami, Hu & Adams 2012 (J. Comput. Phys. 231:7057): the wall's extrapolated
     pressure ``pw`` and density ``rhow`` enter the pressure term, its real velocity ``vw`` the continuity
@@ -141,6 +149,7 @@ def fluid_rates(x, v, rho, p, m, mu, xw, vw, vw_noslip, rhow, pw, mw, ff_start, 
     g = np.array([prm.gx, prm.gy, prm.gz])
     p_rho2 = p / (rho * rho)
     pw_rho2 = pw / (rhow * rhow)
+    colour = prm.sigma > 0.0
     for a in prange(n):
         xa0, xa1 = x[a, 0], x[a, 1]
         va0, va1 = v[a, 0], v[a, 1]
@@ -150,21 +159,43 @@ def fluid_rates(x, v, rho, p, m, mu, xw, vw, vw_noslip, rhow, pw, mw, ff_start, 
         f1 = 0.0
         f2 = 0.0
         drho_a = 0.0
+        n0 = 0.0
+        n1 = 0.0
+        n2 = 0.0
         a_hydro = rho[a] / sound_speed_squared(prm.eos, rho[a], prm.rho0, prm.c0, prm.gamma)
         for k in range(ff_start[a], ff_start[a + 1]):
-            s0, s1, s2, dr = _neighbour_share(prm, True, xa0, xa1, xa2, va0, va1, va2, rho[a], p_rho2[a], a_hydro,
-                                              mu[a], x, v, v, m, rho, p_rho2, mu, ff[k], box, g, reach2)
+            s0, s1, s2, dr, cg, d0, d1, d2, _ = _neighbour_share(prm, True, xa0, xa1, xa2, va0, va1, va2, rho[a],
+                                                                 p_rho2[a], a_hydro, mu[a], x, v, v, m, rho, p_rho2,
+                                                                 mu, ff[k], box, g, reach2)
             f0 += s0
             f1 += s1
             f2 += s2
             drho_a += dr
+            n0 += cg * d0
+            n1 += cg * d1
+            n2 += cg * d2
+        nearest2 = np.inf
+        if colour:
+            wall_gap[a] = np.inf
         for k in range(fw_start[a], fw_start[a + 1]):
-            s0, s1, s2, dr = _neighbour_share(prm, False, xa0, xa1, xa2, va0, va1, va2, rho[a], p_rho2[a], a_hydro,
-                                              mu[a], xw, vw_noslip, vw, mw, rhow, pw_rho2, mu, fw[k], box, g, reach2)
+            b = fw[k]
+            s0, s1, s2, dr, cg, d0, d1, d2, r2 = _neighbour_share(prm, False, xa0, xa1, xa2, va0, va1, va2, rho[a],
+                                                                  p_rho2[a], a_hydro, mu[a], xw, vw_noslip, vw, mw,
+                                                                  rhow, pw_rho2, mu, b, box, g, reach2)
             f0 += s0
             f1 += s1
             f2 += s2
             drho_a += dr
+            n0 += cg * d0
+            n1 += cg * d1
+            n2 += cg * d2
+            if colour and r2 < nearest2:
+                nearest2 = r2
+                e0, e1, e2 = wall_unit_normal[b, 0], wall_unit_normal[b, 1], wall_unit_normal[b, 2]
+                wall_gap[a] = d0 * e0 + d1 * e1 + d2 * e2 - 0.5 * prm.dx
+                wall_dir[a, 0], wall_dir[a, 1], wall_dir[a, 2] = e0, e1, e2
+        if colour:
+            normal[a, 0], normal[a, 1], normal[a, 2] = n0, n1, n2
         acc[a, 0] = f0 + g[0]
         acc[a, 1] = f1 + g[1]
         if dim == 3:

@@ -9,7 +9,8 @@ f = sigma kappa n (force per volume, n = grad c), applied to the particles of th
   and in the wall, 0 where there are no particles): n_a = sum_b V_b grad_a W_ab over fluid and wall
   neighbours. It points into the liquid; a wall fills the kernel support like liquid. A particle is in
   the surface layer when h |n_a| >= ``SURFACE_NORMAL_MIN`` (0.57 on a flat lattice surface, 0.07 one
-  layer down, ~0 inside).
+  layer down, ~0 inside). It is summed in the fused pair loop of rates.fluid_rates, which also finds
+  each particle's height above the nearest wall.
 * Curvature from the positions of the surface particles, not from the divergence of the normals: in
   the frame of particle a (tangent coordinates tau, height zeta along the inward normal), the
   heights of the surface particles within the kernel support are fitted, weights W_ab, by
@@ -53,7 +54,7 @@ import math
 import numpy as np
 from numba import njit, prange
 
-from .kernels import SUPPORT_RADIUS, kernel_dwdq, kernel_value
+from .kernels import SUPPORT_RADIUS, kernel_value
 from .neighbours import separation
 
 SURFACE_NORMAL_MIN = 0.2   # h |n| from which a particle belongs to the surface layer
@@ -64,51 +65,6 @@ MAX_CURVATURE_H = 1.0     # |kappa| is capped at (d - 1) / h: a radius of curvat
 #                            and the cap bounds the force, so the capillary time-step limit holds
 CONTACT_MIN_TILT = 0.2     # |tangential part of n^| below this (surface within 11.5 deg of parallel to the
 #                            wall, e.g. a film one particle thick): no contact line is recognised, no ghosts
-
-
-@njit(cache=True, inline="always")
-def _gradient_share(prm, vol, d0, d1, d2, n):
-    """Add V_b grad_a W_ab to n[0:3]."""
-    r = math.sqrt(d0 * d0 + d1 * d1 + d2 * d2)
-    f = vol * kernel_dwdq(prm.kernel, r / prm.h, prm.kernel_norm) / (prm.h * r)
-    n[0] += f * d0
-    n[1] += f * d1
-    n[2] += f * d2
-
-
-@njit(parallel=True, cache=True)
-def colour_gradient(x, m, rho, xw, mw, rhow, wall_unit_normal, ff_start, ff, fw_start, fw, box, prm, normal,
-                    wall_gap, wall_dir):
-    """Fill ``normal`` (N, 3), 1/m, with n_a = sum_b V_b grad_a W_ab over fluid and wall neighbours, and,
-    from the nearest wall particle w in reach, ``wall_gap`` (m) = (x_a - x_w) . e_w - dx/2, the height
-    above the wall surface (inf with no wall in reach), and ``wall_dir`` = e_w, the wall's unit normal."""
-    n = x.shape[0]
-    reach2 = (SUPPORT_RADIUS * prm.h) ** 2
-    for a in prange(n):
-        xa = np.zeros(3)
-        for d in range(prm.dim):
-            xa[d] = x[a, d]
-        acc = np.zeros(3)
-        for k in range(ff_start[a], ff_start[a + 1]):
-            b = ff[k]
-            d0, d1, d2 = separation(xa, x, b, box, prm.dim)
-            if 0.0 < d0 * d0 + d1 * d1 + d2 * d2 < reach2:
-                _gradient_share(prm, m[b] / rho[b], d0, d1, d2, acc)
-        nearest2 = np.inf
-        wall_gap[a] = np.inf
-        for k in range(fw_start[a], fw_start[a + 1]):
-            b = fw[k]
-            d0, d1, d2 = separation(xa, xw, b, box, prm.dim)
-            r2 = d0 * d0 + d1 * d1 + d2 * d2
-            if 0.0 < r2 < reach2:
-                _gradient_share(prm, mw[b] / rhow[b], d0, d1, d2, acc)
-                if r2 < nearest2:
-                    nearest2 = r2
-                    e0, e1, e2 = wall_unit_normal[b, 0], wall_unit_normal[b, 1], wall_unit_normal[b, 2]
-                    wall_gap[a] = d0 * e0 + d1 * e1 + d2 * e2 - 0.5 * prm.dx
-                    wall_dir[a, 0], wall_dir[a, 1], wall_dir[a, 2] = e0, e1, e2
-        for d in range(3):
-            normal[a, d] = acc[d]
 
 
 @njit(cache=True)

@@ -19,7 +19,7 @@ from types import SimpleNamespace
 import numpy as np
 
 from ..sph.integrator import Integrator
-from ..sph.surface_tension import SURFACE_NORMAL_MIN, colour_gradient
+from ..sph.surface_tension import SURFACE_NORMAL_MIN
 from .common import advance, figure, finish
 from .drops import cap_base_radius, sessile_drop, viscous_time
 
@@ -36,12 +36,8 @@ QUICK_RESOLUTION = 10
 def surface_layer(integ, state):
     """Boolean mask of the fluid particles in the surface layer (surface_tension.SURFACE_NORMAL_MIN)."""
     lists = integ._current_neighbours(state)
-    (ffs, ff), (fws, fw) = lists.ff, lists.fw
-    n = state.n_fluid
-    normal, gap, direction = np.empty((n, 3)), np.empty(n), np.zeros((n, 3))
-    colour_gradient(state.x, state.m, state.rho, state.wall_x, integ.walls.m, integ.walls.rho, integ.wall_unit_normal,
-                    ffs, ff, fws, fw, integ.box, integ.prm, normal, gap, direction)
-    return np.linalg.norm(normal, axis=1) * integ.prm.h >= SURFACE_NORMAL_MIN
+    integ._rates(state, state.x, state.v, state.rho, lists)      # fills the colour gradient integ.normal
+    return np.linalg.norm(integ.normal, axis=1) * integ.prm.h >= SURFACE_NORMAL_MIN
 
 
 def cap_geometry(x, surface, dx):
