@@ -125,6 +125,33 @@ def worker(target, threads, steps, repeats, scheme):
     }
 
 
+def default_case_breakdown(threads, after_contact=1e-3):
+    """The default case as ``dropwall run`` has it (20 per D0, 4.5 D0 wall) from release to
+    ``after_contact`` s after contact: particle-steps/s and the share of each phase, spreading included."""
+    import numba
+    numba.set_num_threads(threads)
+    from dropwall.case import load_case
+    from dropwall.run import integrator_for
+    from dropwall.scene import impact_scene
+    case = load_case(CASE)
+    scene = impact_scene(case)
+    state = scene.state
+    integ = integrator_for(case, scene, state)
+    integ.step(state, math.inf)
+    integ.times.seconds.clear()
+    integ.times.calls.clear()
+    first, start = state.step, time.perf_counter()
+    while state.t < scene.contact_time + after_contact:
+        integ.step(state, math.inf)
+    wall = time.perf_counter() - start
+    total = sum(integ.times.seconds.values())
+    return {"threads": threads, "particles": state.n_fluid, "wall_particles": state.n_wall,
+            "steps": state.step - first, "wall_time_s": wall,
+            "particle_steps_per_s": state.n_fluid * (state.step - first) / wall,
+            "neighbour_builds": integ.times.calls["neighbours"],
+            "phase_fraction": {k: v / total for k, v in sorted(integ.times.seconds.items(), key=lambda kv: -kv[1])}}
+
+
 def _in_subprocess(args, env=None):
     out = subprocess.run([sys.executable, str(Path(__file__).resolve()), *map(str, args)], check=True,
                          capture_output=True, text=True, env=env, cwd=HERE.parent)
@@ -179,7 +206,8 @@ def run(threads=(1, 2), quick=False, repeats=3, scheme="predictor-corrector", pa
                   flush=True)
     bare_rows = pair_loop_rows or [bare(100_000 if not quick else 20_000, 3, t) for t in threads]
     result = {"what": __doc__.split("\n\n")[0], "case": str(CASE.name), "scheme": scheme, "rows": rows,
-              "pair_loop": bare_rows, "startup": startup()}
+              "pair_loop": bare_rows, "startup": startup(),
+              "default_case": None if quick else _in_subprocess(["--default-case", threads[-1]])}
     headline = {}
     for t in threads:
         mine = [r for r in rows if r["threads"] == t]
@@ -210,3 +238,5 @@ if __name__ == "__main__":
     if sys.argv[1] == "--worker":
         target, threads, steps, repeats, scheme = sys.argv[2:7]
         print(json.dumps(worker(int(target), int(threads), int(steps), int(repeats), scheme)))
+    elif sys.argv[1] == "--default-case":
+        print(json.dumps(default_case_breakdown(int(sys.argv[2]))))

@@ -26,6 +26,7 @@ import numpy as np
 from .eos import pressure_field
 from ..phase_times import PhaseTimes
 from .particle_properties import ParticleProperties
+from .checks import count_inadmissible, max_displacement
 from .neighbours import Grid, bin_particles, pair_list_binned, transpose_pairs
 from .rates import fluid_rates
 from .shifting import shift_positions
@@ -35,7 +36,7 @@ from .timestep import StepCoefficients, max_norm, stable_step
 from .walls import extrapolate_wall_state
 from .kernels import SUPPORT_RADIUS
 
-SKIN = 0.8  # neighbour-list margin beyond the kernel support, in units of h
+SKIN = 0.5  # neighbour-list margin beyond the kernel support, in units of h (benchmarks/README.md: speed vs memory)
 LOOKAHEAD = 1.5  # rebuild when the farthest move since the build plus this many of the last step's largest
 # moves would pass SKIN/2; a step that still carries a particle beyond SKIN/2 is redone with fresh lists
 DT_COLLAPSE_FRACTION = 1e-3  # dt below this fraction of the first step means the run has broken down
@@ -91,6 +92,8 @@ class Integrator:
         self.periodic_lower = np.zeros(3)
         if periodic is not None:
             self.periodic_lower[:dim], self.box[:dim] = periodic
+        self._no_wrap = np.zeros(3)
+        self._unbounded = np.full(dim, np.inf)
         self.coeffs = coeffs
         self.fixed_dt = fixed_dt
         self.containment = containment
@@ -180,11 +183,7 @@ class Integrator:
 
     def _moved(self, x):
         """Largest distance (m, minimum image on periodic axes) of ``x`` from the positions at the last build."""
-        d = x - self._x_built
-        for k in range(d.shape[1]):
-            if self.box[k] > 0.0:
-                d[:, k] -= self.box[k] * np.rint(d[:, k] / self.box[k])
-        return max_norm(d)
+        return max_displacement(x, self._x_built, self.box)
 
     def _wrap(self, x):
         for d in range(x.shape[1]):
@@ -214,7 +213,7 @@ class Integrator:
                 f"({0.5 * SKIN * self.prm.h:.3e} m): the time step no longer resolves its motion")
         with self.times("checks"):
             self._check_new_state(state, x_new, v_new, rho_new)
-            self._last_move = max_norm(x_new - state.x)
+            self._last_move = max_displacement(x_new, state.x, self._no_wrap)
             self._wrap(x_new)
         state.x, state.v, state.rho = x_new, v_new, rho_new
         state.rates = rates_new
@@ -299,6 +298,13 @@ class Integrator:
                 f"{state.dt_first:.3e} s: velocities or accelerations have blown up")
 
     def _check_new_state(self, state, x, v, rho):
+        lower, upper = self.containment if self.containment is not None else (-self._unbounded, self._unbounded)
+        if not any(count_inadmissible(x, v, rho, lower, upper)):
+            return
+        self._diagnose(state, x, v, rho)
+
+    def _diagnose(self, state, x, v, rho):
+        """Raise the SimulationUnstable that says what is wrong with the new state."""
         for name, arr in (("position", x), ("velocity", v), ("density", rho)):
             bad = ~np.isfinite(arr).reshape(arr.shape[0], -1).all(axis=1)
             if bad.any():

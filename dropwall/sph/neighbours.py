@@ -1,7 +1,7 @@
 """Cell-linked-list neighbour search (Hockney & Eastwood 1988; Monaghan 2005, Rep. Prog. Phys. 68:1703, Sec. 7).
 
-Particles are binned into cubic cells of edge >= the search radius; a target then only checks the
-3^dim cells around its own, so building the lists costs O(N). The result is a compressed pair list
+Particles are binned into cubic cells of edge >= half the search radius; a target then only checks the
+5^dim cells around its own, so building the lists costs O(N). The result is a compressed pair list
 (``start[i]:start[i+1]`` indexes ``neighbours``) used by every pair loop of one time step. It is built
 with a skin beyond the kernel support so that positions moved within the step are still covered.
 
@@ -13,10 +13,15 @@ import numpy as np
 from numba import njit, prange
 
 
-class Grid:
-    """Cell geometry for one step: origin (m), cell edge (m), cells per axis, periodic box lengths (m; 0 = open)."""
+CELLS_PER_RADIUS = 2   # cells of edge radius/2 and a 5^dim stencil: 42 % fewer candidates than radius cells in 3-D
 
-    def __init__(self, lower, upper, cell_size, box):
+
+class Grid:
+    """Cell geometry for one search radius: origin (m), cell edge (m), cells per axis, periodic box
+    lengths (m; 0 = open). Cells are radius / CELLS_PER_RADIUS wide."""
+
+    def __init__(self, lower, upper, radius, box):
+        cell_size = radius / CELLS_PER_RADIUS
         dim = len(lower)
         self.box = np.zeros(3)
         self.box[:dim] = box
@@ -26,9 +31,9 @@ class Grid:
         for d in range(dim):
             if self.box[d] > 0.0:
                 n = int(self.box[d] // cell_size)
-                if n < 3:
+                if self.box[d] < 3 * radius:
                     raise ValueError(f"periodic length {self.box[d]:.3g} m along axis {d} is shorter than "
-                                     f"three search radii ({3 * cell_size:.3g} m)")
+                                     f"three search radii ({3 * radius:.3g} m)")
                 self.origin[d] = lower[d]
                 self.cell_size[d] = self.box[d] / n
             else:
@@ -102,17 +107,19 @@ def separation(xa, xs, b, box, dim):
 
 @njit(cache=True)
 def _scan_cells(xt, i, xs, start, order, dim, origin, cell_size, ncell, box, radius2, skip_self, out, n_out):
-    """Visit the 3^dim cells around target ``i``; write source indices within the radius into ``out`` from
-    position ``n_out`` on, as far as it has room. Returns the count of all found (written or not)."""
+    """Visit the (2 CELLS_PER_RADIUS + 1)^dim cells around target ``i``; write source indices within the
+    radius into ``out`` from position ``n_out`` on, as far as it has room. Returns the count of all found
+    (written or not)."""
     _, a0, a1, a2 = _cell_of(xt, i, dim, origin, cell_size, ncell, box)
-    reach2 = 1 if dim == 3 else 0
-    for o0 in range(-1, 2):
+    span = CELLS_PER_RADIUS
+    reach2 = span if dim == 3 else 0
+    for o0 in range(-span, span + 1):
         c0 = a0 + o0
         if box[0] > 0.0:
             c0 %= ncell[0]
         elif c0 < 0 or c0 >= ncell[0]:
             continue
-        for o1 in range(-1, 2):
+        for o1 in range(-span, span + 1):
             c1 = a1 + o1
             if box[1] > 0.0:
                 c1 %= ncell[1]

@@ -97,8 +97,8 @@ def _pair(prm, fluid_pair, a_rho, a_p_rho2, a_hydro, a_mu, b_m, b_rho, b_p_rho2,
 def _neighbour_share(prm, fluid_pair, xa0, xa1, xa2, va0, va1, va2, a_rho, a_p_rho2, a_hydro, a_mu, xs, vs_visc,
                      vs_cont, ms, rhos, p_rho2s, mus, b, box, g, reach2):
     """Acceleration (three components) and d rho/dt that neighbour ``b`` of the source arrays gives particle
-    a at (xa0, xa1, xa2) with velocity (va0, va1, va2), then V_b (dW/dr)/r (the colour-gradient weight
-    along x_ab), x_ab and r^2; zeros and r^2 = inf beyond the kernel support. ``vs_visc`` is the
+    a at (xa0, xa1, xa2) with velocity (va0, va1, va2), then (dW/dr)/r (times V_b, the colour-gradient
+    weight along x_ab), x_ab and r^2; zeros and r^2 = inf beyond the kernel support. ``vs_visc`` is the
     velocity the viscous terms see, ``vs_cont`` the one continuity sees (both the fluid velocity for fluid
     pairs; Adami's mirrored and real wall velocities for wall pairs); ``mus`` the source viscosities (the
     wall takes mu_a)."""
@@ -114,8 +114,8 @@ def _neighbour_share(prm, fluid_pair, xa0, xa1, xa2, va0, va1, va2, a_rho, a_p_r
     xab_dot_vab = d0 * u0 + d1 * u1 + d2 * u2
     if fluid_pair:
         xab_dot_vcont = xab_dot_vab
-        g_dot_x = g[0] * d0 + g[1] * d1 + g[2] * d2
-        b_mu = mus[b]
+        g_dot_x = g[0] * d0 + g[1] * d1 + g[2] * d2 if prm.delta > 0.0 else 0.0
+        b_mu = mus[b] if prm.mu > 0.0 else a_mu
     else:
         c2 = va2 - vs_cont[b, 2] if prm.dim == 3 else 0.0
         xab_dot_vcont = d0 * (va0 - vs_cont[b, 0]) + d1 * (va1 - vs_cont[b, 1]) + d2 * c2
@@ -123,7 +123,7 @@ def _neighbour_share(prm, fluid_pair, xa0, xa1, xa2, va0, va1, va2, a_rho, a_p_r
         b_mu = a_mu
     ax, av, dr, fab = _pair(prm, fluid_pair, a_rho, a_p_rho2, a_hydro, a_mu, ms[b], rhos[b], p_rho2s[b], b_mu, r2,
                             xab_dot_vab, xab_dot_vcont, g_dot_x)
-    return ax * d0 + av * u0, ax * d1 + av * u1, ax * d2 + av * u2, dr, fab * ms[b] / rhos[b], d0, d1, d2, r2
+    return ax * d0 + av * u0, ax * d1 + av * u1, ax * d2 + av * u2, dr, fab, d0, d1, d2, r2
 
 
 @njit(parallel=True, cache=True)
@@ -162,34 +162,41 @@ def fluid_rates(x, v, rho, p, m, mu, xw, vw, vw_noslip, rhow, pw, mw, wall_unit_
         n0 = 0.0
         n1 = 0.0
         n2 = 0.0
-        a_hydro = rho[a] / sound_speed_squared(prm.eos, rho[a], prm.rho0, prm.c0, prm.gamma)
+        a_hydro = rho[a] / sound_speed_squared(prm.eos, rho[a], prm.rho0, prm.c0, prm.gamma) if prm.delta > 0.0 \
+            else 0.0
         for k in range(ff_start[a], ff_start[a + 1]):
-            s0, s1, s2, dr, cg, d0, d1, d2, _ = _neighbour_share(prm, True, xa0, xa1, xa2, va0, va1, va2, rho[a],
-                                                                 p_rho2[a], a_hydro, mu[a], x, v, v, m, rho, p_rho2,
-                                                                 mu, ff[k], box, g, reach2)
+            b = ff[k]
+            s0, s1, s2, dr, fab, d0, d1, d2, _ = _neighbour_share(prm, True, xa0, xa1, xa2, va0, va1, va2, rho[a],
+                                                                  p_rho2[a], a_hydro, mu[a], x, v, v, m, rho, p_rho2,
+                                                                  mu, b, box, g, reach2)
             f0 += s0
             f1 += s1
             f2 += s2
             drho_a += dr
-            n0 += cg * d0
-            n1 += cg * d1
-            n2 += cg * d2
+            if colour:
+                cg = fab * m[b] / rho[b]
+                n0 += cg * d0
+                n1 += cg * d1
+                n2 += cg * d2
         nearest2 = np.inf
         if colour:
             wall_gap[a] = np.inf
         for k in range(fw_start[a], fw_start[a + 1]):
             b = fw[k]
-            s0, s1, s2, dr, cg, d0, d1, d2, r2 = _neighbour_share(prm, False, xa0, xa1, xa2, va0, va1, va2, rho[a],
-                                                                  p_rho2[a], a_hydro, mu[a], xw, vw_noslip, vw, mw,
-                                                                  rhow, pw_rho2, mu, b, box, g, reach2)
+            s0, s1, s2, dr, fab, d0, d1, d2, r2 = _neighbour_share(prm, False, xa0, xa1, xa2, va0, va1, va2,
+                                                                   rho[a], p_rho2[a], a_hydro, mu[a], xw, vw_noslip,
+                                                                   vw, mw, rhow, pw_rho2, mu, b, box, g, reach2)
             f0 += s0
             f1 += s1
             f2 += s2
             drho_a += dr
+            if not colour:
+                continue
+            cg = fab * mw[b] / rhow[b]
             n0 += cg * d0
             n1 += cg * d1
             n2 += cg * d2
-            if colour and r2 < nearest2:
+            if r2 < nearest2:
                 nearest2 = r2
                 e0, e1, e2 = wall_unit_normal[b, 0], wall_unit_normal[b, 1], wall_unit_normal[b, 2]
                 wall_gap[a] = d0 * e0 + d1 * e1 + d2 * e2 - 0.5 * prm.dx

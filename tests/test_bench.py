@@ -1,0 +1,46 @@
+"""`dropwall bench`: the entry point, its refusals, and the bare loop and elliptical drop at smoke size
+(timings are measured in benchmarks/, never asserted here)."""
+import json
+
+import pytest
+
+from dropwall import bench
+from dropwall.cli import main
+
+
+@pytest.fixture
+def results(tmp_path, monkeypatch):
+    monkeypatch.setattr(bench, "RESULTS", tmp_path)
+    return tmp_path
+
+
+def test_pair_loop_counts_the_lattice_neighbours(results):
+    assert main(["bench", "pair-loop", "--quick", "--threads", "1"]) == 0
+    data = json.loads((results / "pair-loop-quick.json").read_text())
+    rows = {r["dim"]: r for r in data["rows"]}
+    # h = 1.3 dx, support 2.6 dx: an interior lattice particle has 20 (2-D) and 80 (3-D) neighbours
+    # (jittered by 0.1 dx); the blocks' faces have fewer, so the means lie a little below
+    assert 17.0 < rows[2]["mean_neighbours"] < 20.5
+    assert 55.0 < rows[3]["mean_neighbours"] < 81.0
+    assert data["benchmark"] == "pair-loop" and "versions" in data
+
+
+def test_elliptical_drop_without_a_peer_reports_both_setups(results):
+    assert main(["bench", "elliptical-drop", "--quick", "--threads", "1"]) == 0
+    row = json.loads((results / "elliptical-drop-quick.json").read_text())["table"][0]
+    assert row["nx"] == 20 and "pysph" not in row
+    for setup in ("matched-support", "default"):
+        # the validation reaches 1 % at nx = 40 and halves its error per doubling (0.54 % at 80)
+        assert row[setup]["rel_error"] < 0.03 and row[setup]["particles"] == 1257
+
+
+@pytest.mark.parametrize("args, message", [
+    (["bench", "no-such"], "benchmark 'no-such': allowed pair-loop"),
+    (["bench", "impact-3d", "--vs", "pysph"], "only elliptical-drop has a PySPH peer"),
+    (["bench", "elliptical-drop", "--vs", "sphysics"], "--vs 'sphysics': allowed pysph"),
+    (["bench", "pair-loop", "--threads", "0"], "--threads 0: allowed 1 to"),
+    (["bench", "elliptical-drop", "--vs", "pysph", "--pysph-python", "/nonexistent/python"], "no PySPH in"),
+])
+def test_bad_requests_exit_2_naming_the_field(args, message, capsys, results):
+    assert main(args) == 2
+    assert message in capsys.readouterr().err
