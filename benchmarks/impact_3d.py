@@ -199,7 +199,7 @@ def run(threads=(1, 2), quick=False, repeats=3, scheme="predictor-corrector", pa
     rows = []
     for t in threads:
         for n in sizes:
-            steps = max(2, min(40, round(4e5 / n)))
+            steps = max(2, min(40, round(3e6 / n)))
             rows.append(_in_subprocess(["--worker", n, t, steps, 1 if quick else repeats, scheme]))
             print(json.dumps({k: rows[-1][k] for k in ("particles", "threads", "particle_steps_per_s",
                                                           "interactions_per_s_per_core", "bytes_per_particle")}),

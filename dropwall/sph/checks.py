@@ -9,35 +9,49 @@ from numba import njit, prange
 from .neighbours import minimum_image
 
 
+CHUNKS = 64   # partial maxima per call: a reduction without an array the size of N
+
+
 @njit(parallel=True, cache=True)
 def max_displacement(x, x_ref, box):
     """Largest |x - x_ref| (m), minimum image on the axes with box > 0."""
     n, dim = x.shape
-    largest = np.zeros(n)
-    for a in prange(n):
-        r2 = 0.0
-        for d in range(dim):
-            r2 += minimum_image(x[a, d] - x_ref[a, d], box[d]) ** 2
-        largest[a] = r2
-    return math.sqrt(largest.max()) if n else 0.0
+    partial = np.zeros(CHUNKS)
+    size = (n + CHUNKS - 1) // CHUNKS
+    for c in prange(CHUNKS):
+        largest = 0.0
+        for a in range(c * size, min(n, (c + 1) * size)):
+            r2 = 0.0
+            for d in range(dim):
+                r2 += minimum_image(x[a, d] - x_ref[a, d], box[d]) ** 2
+            largest = max(largest, r2)
+        partial[c] = largest
+    return math.sqrt(partial.max())
 
 
 @njit(parallel=True, cache=True)
 def count_inadmissible(x, v, rho, lower, upper):
     """(particles with non-finite position, velocity, density; with rho <= 0; outside [lower, upper])."""
     n, dim = x.shape
-    flags = np.zeros((n, 5), dtype=np.int64)
+    bad_x = 0
+    bad_v = 0
+    bad_rho = 0
+    nonpositive = 0
+    outside = 0
     for a in prange(n):
+        fx = 0
+        fv = 0
+        fo = 0
         for d in range(dim):
             if not math.isfinite(x[a, d]):
-                flags[a, 0] = 1
+                fx = 1
             if not math.isfinite(v[a, d]):
-                flags[a, 1] = 1
+                fv = 1
             if x[a, d] < lower[d] or x[a, d] > upper[d]:
-                flags[a, 4] = 1
-        if not math.isfinite(rho[a]):
-            flags[a, 2] = 1
-        if rho[a] <= 0.0:
-            flags[a, 3] = 1
-    total = flags.sum(axis=0)
-    return total[0], total[1], total[2], total[3], total[4]
+                fo = 1
+        bad_x += fx
+        bad_v += fv
+        outside += fo
+        bad_rho += 0 if math.isfinite(rho[a]) else 1
+        nonpositive += 1 if rho[a] <= 0.0 else 0
+    return bad_x, bad_v, bad_rho, nonpositive, outside

@@ -34,6 +34,7 @@ from .state import SimulationUnstable, WallFields
 from .surface_tension import surface_tension_acceleration
 from .timestep import StepCoefficients, max_norm, stable_step
 from .walls import extrapolate_wall_state
+from .workspace import Workspace, axpy
 from .kernels import SUPPORT_RADIUS
 
 SKIN = 0.5  # neighbour-list margin beyond the kernel support, in units of h (benchmarks/README.md: speed vs memory)
@@ -88,6 +89,7 @@ class Integrator:
         self.normal = np.zeros((state.n_fluid, 3))
         self.wall_gap = np.full(state.n_fluid, np.inf)
         self.wall_dir = np.zeros((state.n_fluid, 3))
+        self.ws = Workspace(state.n_fluid, dim)
         self.box = np.zeros(3)
         self.periodic_lower = np.zeros(3)
         if periodic is not None:
@@ -103,7 +105,7 @@ class Integrator:
         self.times = PhaseTimes()    # wall time per phase (neighbours, each term, integration)
         self._lists = None
         self._wall_bins = None
-        self._x_built = None
+        self._x_built = np.empty_like(state.x)
         self._last_move = 0.0
 
     # -- evaluation -------------------------------------------------------------------------------
@@ -118,7 +120,7 @@ class Integrator:
             with self.times("neighbours"):
                 self._lists = None                  # the old lists go before the new ones are built
                 self._lists = self._neighbours(state)
-                self._x_built = state.x.copy()
+                np.copyto(self._x_built, state.x)
         return self._lists
 
     def _search_grid(self, lower, upper, dim):
@@ -160,18 +162,20 @@ class Integrator:
         active_walls = np.flatnonzero(np.diff(wf[0]) > 0)
         return NeighbourLists(ff, fw, wf, active_walls)
 
-    def _rates(self, state, x, v, rho, lists):
+    def _rates(self, state, x, v, rho, lists, acc=None, drho=None):
+        """Accelerations and density rates at (x, v, rho) into ``acc``, ``drho`` (the workspace's first
+        pair when not given); returns them."""
         prm = self.prm
+        acc = self.ws.acc0 if acc is None else acc
+        drho = self.ws.drho0 if drho is None else drho
+        p = self.ws.p
         (ffs, ff), (fws, fw), (wfs, wf) = lists.ff, lists.fw, lists.wf
         w = self.walls
         with self.times("walls"):
-            p = np.empty_like(rho)
             pressure_field(prm.eos, rho, prm.rho0, prm.c0, prm.gamma, prm.p_back, p)
             extrapolate_wall_state(state.wall_x, state.wall_v, w.a, x, v, rho, p, wfs, wf, lists.active_walls,
                                    self.box, prm, state.wall_volume, w.p, w.rho, w.m, w.v_noslip)
         with self.times("fluid_rates"):
-            acc = np.empty_like(v)
-            drho = np.empty_like(rho)
             fluid_rates(x, v, rho, p, state.m, self.properties.mu, state.wall_x, state.wall_v, w.v_noslip, w.rho,
                         w.p, w.m, self.wall_unit_normal, ffs, ff, fws, fw, self.box, prm, acc, drho, self.normal,
                         self.wall_gap, self.wall_dir)
@@ -215,8 +219,12 @@ class Integrator:
             self._check_new_state(state, x_new, v_new, rho_new)
             self._last_move = max_displacement(x_new, state.x, self._no_wrap)
             self._wrap(x_new)
-        state.x, state.v, state.rho = x_new, v_new, rho_new
-        state.rates = rates_new
+        ws = self.ws      # the new state takes the workspace arrays; the old ones become the next scratch
+        state.x, ws.x_new = x_new, state.x
+        state.v, ws.v_new = v_new, state.v
+        state.rho, ws.rho_new = rho_new, state.rho
+        if rates_new is not None:
+            state.rates, (ws.acc1, ws.drho1) = rates_new, state.rates
         state.t += dt
         state.step += 1
         if state.dt_first == 0.0 and limit not in ("end_time", "fixed"):
@@ -244,45 +252,50 @@ class Integrator:
             with self.times("shifting"):
                 shift_positions(x, state.m, rho, state.wall_x, self.walls.m, self.walls.rho,
                                 lists.ff[0], lists.ff[1], lists.fw[0], lists.fw[1], self.box, self.prm,
-                                speed_max, dt)
+                                speed_max, dt, self.ws.shift)
 
     def _predictor_corrector(self, state, t_end, lists):
-        """The predictor-corrector from the current state, without touching it."""
-        acc0, drho0 = self._rates(state, state.x, state.v, state.rho, lists)
+        """The predictor-corrector from the current state into the workspace, without touching the state."""
+        ws = self.ws
+        acc0, drho0 = self._rates(state, state.x, state.v, state.rho, lists, ws.acc0, ws.drho0)
         dt, limit, speed_max = self._choose_step(state, t_end, acc0)
         half = 0.5 * dt
         with self.times("integration"):
-            x_half = state.x + half * state.v
-            v_half = state.v + half * acc0
-            rho_half = state.rho + half * drho0
-        acc1, drho1 = self._rates(state, x_half, v_half, rho_half, lists)
+            axpy(ws.x_mid, state.x, half, state.v)
+            axpy(ws.v_mid, state.v, half, acc0)
+            axpy(ws.rho_mid, state.rho, half, drho0)
+        acc1, drho1 = self._rates(state, ws.x_mid, ws.v_mid, ws.rho_mid, lists, ws.acc1, ws.drho1)
         with self.times("integration"):
-            v_new = state.v + dt * acc1
-            x_new = state.x + half * (state.v + v_new)
-            rho_new = state.rho + dt * drho1
-        self._shift(state, x_new, rho_new, lists, max(speed_max, max_norm(v_new)), dt)
-        return dt, limit, x_half, x_new, v_new, rho_new, None
+            axpy(ws.v_new, state.v, dt, acc1)
+            axpy(ws.x_new, state.x, half, state.v)           # x + dt (v + v')/2
+            axpy(ws.x_new, ws.x_new, half, ws.v_new)
+            axpy(ws.rho_new, state.rho, dt, drho1)
+        self._shift(state, ws.x_new, ws.rho_new, lists, max(speed_max, max_norm(ws.v_new)), dt)
+        return dt, limit, ws.x_mid, ws.x_new, ws.v_new, ws.rho_new, None
 
     def _leapfrog(self, state, t_end, lists):
-        """Kick-drift-kick from the current state, without touching it; its first kick reuses the rates
-        the last step ended with (state.rates), which follow the particles through the cell sort."""
+        """Kick-drift-kick from the current state into the workspace, without touching the state; its
+        first kick reuses the rates the last step ended with (state.rates), which follow the particles
+        through the cell sort."""
+        ws = self.ws
         if state.rates is None:
-            state.rates = self._rates(state, state.x, state.v, state.rho, lists)
+            state.rates = (np.empty_like(state.v), np.empty_like(state.rho))
+            self._rates(state, state.x, state.v, state.rho, lists, *state.rates)
         acc0, drho0 = state.rates
         dt, limit, speed_max = self._choose_step(state, t_end, acc0)
         half = 0.5 * dt
         with self.times("integration"):
-            v_half = state.v + half * acc0
-            rho_half = state.rho + half * drho0
-            x_new = state.x + dt * v_half
-            v_pred = state.v + dt * acc0
-            rho_pred = state.rho + dt * drho0
-        self._shift(state, x_new, rho_pred, lists, max(speed_max, max_norm(v_pred)), dt)
-        acc1, drho1 = self._rates(state, x_new, v_pred, rho_pred, lists)
+            axpy(ws.v_mid, state.v, half, acc0)                # the half kick
+            axpy(ws.rho_mid, state.rho, half, drho0)
+            axpy(ws.x_new, state.x, dt, ws.v_mid)              # the drift
+            axpy(ws.v_new, state.v, dt, acc0)                  # predicted v and rho for the rates at x'
+            axpy(ws.rho_new, state.rho, dt, drho0)
+        self._shift(state, ws.x_new, ws.rho_new, lists, max(speed_max, max_norm(ws.v_new)), dt)
+        acc1, drho1 = self._rates(state, ws.x_new, ws.v_new, ws.rho_new, lists, ws.acc1, ws.drho1)
         with self.times("integration"):
-            v_new = v_half + half * acc1
-            rho_new = rho_half + half * drho1
-        return dt, limit, x_new, x_new, v_new, rho_new, (acc1, drho1)
+            axpy(ws.v_new, ws.v_mid, half, acc1)               # the second half kick
+            axpy(ws.rho_new, ws.rho_mid, half, drho1)
+        return dt, limit, ws.x_new, ws.x_new, ws.v_new, ws.rho_new, (acc1, drho1)
 
     # -- checks -----------------------------------------------------------------------------------
     def _check_step(self, state, dt, limit):

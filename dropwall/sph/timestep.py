@@ -10,7 +10,7 @@
 import math
 from typing import NamedTuple
 
-import numpy as np
+from numba import njit
 
 LIMITS = ("cfl", "viscous", "force", "capillary", "fixed", "end_time")
 
@@ -24,11 +24,16 @@ class StepCoefficients(NamedTuple):
     capillary: float = 0.25
 
 
+@njit(cache=True)
 def max_norm(vectors):
-    """Largest Euclidean norm of the rows of an (N, dim) array (0 for N = 0)."""
-    if vectors.shape[0] == 0:
-        return 0.0
-    return float(np.sqrt(np.max(np.einsum("ij,ij->i", vectors, vectors))))
+    """Largest Euclidean norm of the rows of an (N, dim) array (0 for N = 0), without temporaries."""
+    largest = 0.0
+    for a in range(vectors.shape[0]):
+        s = 0.0
+        for d in range(vectors.shape[1]):
+            s += vectors[a, d] * vectors[a, d]
+        largest = max(largest, s)
+    return math.sqrt(largest)
 
 
 def stable_step(prm, coeffs, speed_max, accel_max, mu_max, sigma_max):

@@ -1,0 +1,26 @@
+"""The arrays one time step writes into, allocated once per run (no allocation in the step loop), and
+the in-place update out = a + alpha b that fills them in one pass."""
+import numpy as np
+from numba import njit, prange
+
+
+@njit(parallel=True, cache=True)
+def axpy(out, a, alpha, b):
+    """out = a + alpha b, element by element (``out`` may be ``a``); arrays of one shape, 1-D or 2-D."""
+    flat_out, flat_a, flat_b = out.reshape(-1), a.reshape(-1), b.reshape(-1)
+    for i in prange(flat_out.shape[0]):
+        flat_out[i] = flat_a[i] + alpha * flat_b[i]
+
+
+class Workspace:
+    """Scratch of a step for ``n`` particles in ``dim`` dimensions: the pressure, the rates of both
+    evaluations, the midpoint and the new state, and the shifting displacement. The integrator swaps
+    the new-state arrays with the state's after an accepted step, so they are reused, not reallocated."""
+
+    def __init__(self, n, dim):
+        self.p = np.empty(n)
+        self.acc0, self.acc1 = np.empty((n, dim)), np.empty((n, dim))
+        self.drho0, self.drho1 = np.empty(n), np.empty(n)
+        self.x_mid, self.v_mid, self.rho_mid = np.empty((n, dim)), np.empty((n, dim)), np.empty(n)
+        self.x_new, self.v_new, self.rho_new = np.empty((n, dim)), np.empty((n, dim)), np.empty(n)
+        self.shift = np.empty((n, 3))
