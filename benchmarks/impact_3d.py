@@ -88,6 +88,7 @@ def worker(target, threads, steps, repeats, scheme):
         lists = integ._current_neighbours(state)
         interactions.append(_pairs_within(state.x, state.x, *lists.ff, reach2)
                             + _pairs_within(state.x, state.wall_x, *lists.fw, reach2))
+        del lists          # held here, the lists would survive the next rebuild and double the peak
     evaluations = integ.times.calls["fluid_rates"] / steps_done
     peak_stepping_mb = _rss_mb()
     # diagnostics and output, once each, timed as the run loop would time them

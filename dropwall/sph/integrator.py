@@ -80,9 +80,12 @@ class Integrator:
         self.properties = properties or ParticleProperties.uniform(state.n_fluid, prm.mu, prm.sigma)
         if prm.wetting and wall_unit_normal is None:
             raise ValueError("wetting is on (a contact angle is set) but no wall_unit_normal was given")
-        self.wall_unit_normal = np.zeros((state.n_wall, 3))
-        if wall_unit_normal is not None:
-            self.wall_unit_normal[:, :dim] = wall_unit_normal
+        if wall_unit_normal is not None and wall_unit_normal.shape[1] == 3:
+            self.wall_unit_normal = np.ascontiguousarray(wall_unit_normal, dtype=float)
+        else:      # the pair loops read three components
+            self.wall_unit_normal = np.zeros((state.n_wall, 3))
+            if wall_unit_normal is not None:
+                self.wall_unit_normal[:, :dim] = wall_unit_normal
         self.curvature = np.zeros(state.n_fluid)     # kappa (1/m) of the last evaluation, for output
         # the colour gradient of the last evaluation (fluid_rates): n (1/m), height above the nearest wall (m)
         # and that wall's unit normal; filled only with surface tension on
@@ -247,12 +250,13 @@ class Integrator:
         self._check_step(state, dt, limit)
         return dt, limit, speed_max
 
-    def _shift(self, state, x, rho, lists, speed_max, dt):
+    def _shift(self, state, x, rho, lists, speed_max, dt, scratch):
+        """Shift ``x`` in place (shifting.py); ``scratch`` is an (N, dim) array free at this point."""
         if self.prm.shift > 0.0:
             with self.times("shifting"):
                 shift_positions(x, state.m, rho, state.wall_x, self.walls.m, self.walls.rho,
                                 lists.ff[0], lists.ff[1], lists.fw[0], lists.fw[1], self.box, self.prm,
-                                speed_max, dt, self.ws.shift)
+                                speed_max, dt, scratch)
 
     def _predictor_corrector(self, state, t_end, lists):
         """The predictor-corrector from the current state into the workspace, without touching the state."""
@@ -270,7 +274,7 @@ class Integrator:
             axpy(ws.x_new, state.x, half, state.v)           # x + dt (v + v')/2
             axpy(ws.x_new, ws.x_new, half, ws.v_new)
             axpy(ws.rho_new, state.rho, dt, drho1)
-        self._shift(state, ws.x_new, ws.rho_new, lists, max(speed_max, max_norm(ws.v_new)), dt)
+        self._shift(state, ws.x_new, ws.rho_new, lists, max(speed_max, max_norm(ws.v_new)), dt, ws.acc0)
         return dt, limit, ws.x_mid, ws.x_new, ws.v_new, ws.rho_new, None
 
     def _leapfrog(self, state, t_end, lists):
@@ -290,7 +294,7 @@ class Integrator:
             axpy(ws.x_new, state.x, dt, ws.v_mid)              # the drift
             axpy(ws.v_new, state.v, dt, acc0)                  # predicted v and rho for the rates at x'
             axpy(ws.rho_new, state.rho, dt, drho0)
-        self._shift(state, ws.x_new, ws.rho_new, lists, max(speed_max, max_norm(ws.v_new)), dt)
+        self._shift(state, ws.x_new, ws.rho_new, lists, max(speed_max, max_norm(ws.v_new)), dt, ws.acc1)
         acc1, drho1 = self._rates(state, ws.x_new, ws.v_new, ws.rho_new, lists, ws.acc1, ws.drho1)
         with self.times("integration"):
             axpy(ws.v_new, ws.v_mid, half, acc1)               # the second half kick

@@ -47,7 +47,7 @@ def _accumulate(prm, w_dx, vol, d0, d1, d2, grad, ksum):
 
 @njit(parallel=True, cache=True)
 def shift_positions(x, m, rho, xw, mw, rhow, ff_start, ff, fw_start, fw, box, prm, speed_max, dt, shift):
-    """Move fluid positions ``x`` in place by the shifting displacement (``shift``, (N, 3), is scratch)."""
+    """Move fluid positions ``x`` in place by the shifting displacement (``shift``, (N, dim), is scratch)."""
     n = x.shape[0]
     dim = prm.dim
     reach2 = (2.0 * prm.h) ** 2
@@ -55,7 +55,7 @@ def shift_positions(x, m, rho, xw, mw, rhow, ff_start, ff, fw_start, fw, box, pr
     coeff = prm.shift * prm.h * speed_max * dt
     cap = MAX_SHIFT_OVER_DX * prm.dx
     for a in prange(n):
-        for d in range(3):
+        for d in range(dim):
             shift[a, d] = 0.0
         grad = np.zeros(6)
         xa = np.zeros(3)

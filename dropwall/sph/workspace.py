@@ -14,8 +14,9 @@ def axpy(out, a, alpha, b):
 
 class Workspace:
     """Scratch of a step for ``n`` particles in ``dim`` dimensions: the pressure, the rates of both
-    evaluations, the midpoint and the new state, and the shifting displacement. The integrator swaps
-    the new-state arrays with the state's after an accepted step, so they are reused, not reallocated."""
+    evaluations (a spent one holds the shifting displacement), the midpoint and the new state. The
+    integrator swaps the new-state arrays with the state's after an accepted step, so they are reused,
+    not reallocated."""
 
     def __init__(self, n, dim):
         self.p = np.empty(n)
@@ -23,4 +24,3 @@ class Workspace:
         self.drho0, self.drho1 = np.empty(n), np.empty(n)
         self.x_mid, self.v_mid, self.rho_mid = np.empty((n, dim)), np.empty((n, dim)), np.empty(n)
         self.x_new, self.v_new, self.rho_new = np.empty((n, dim)), np.empty((n, dim)), np.empty(n)
-        self.shift = np.empty((n, 3))
