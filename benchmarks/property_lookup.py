@@ -2,8 +2,9 @@
 
     dropwall bench property-lookup --threads 1      # writes benchmarks/results/property-lookup.json
 
-* build time: each liquid with air at 1, 5 and 20 bar (below p_c), a fresh (uncached) build, best of 3,
-  plus the first build in the process (CoolProp fluid loading, numba cache load);
+* build time: each liquid with air at 1, 5 and 20 bar (below p_c), a fresh build (no disk cache),
+  best of 3, plus the first build in the process (CoolProp import and fluid loading, numba cache
+  load) and the read of a case's tables from the disk cache;
 * interpolation error: lookups at 2000 random temperatures per table against direct CoolProp calls,
   the worst relative error per column over all cases (independent of the builder's midpoint check);
 * lookup cost: a single-threaded numba loop over 10^6 particles at random temperatures reading
@@ -13,6 +14,8 @@
   (dropwall.fluids.THERMO_METHODS) at 24 degC, the normal boiling point minus 5 K and midway, 1 atm.
 """
 import math
+import os
+import tempfile
 import time
 import warnings
 
@@ -22,6 +25,7 @@ from numba import njit
 
 from dropwall import fluids as F
 from dropwall import property_tables as pt
+from dropwall import table_cache
 from dropwall.sph.particle_properties import ParticleProperties
 
 BAR = 1e5
@@ -43,22 +47,42 @@ def _empty_loop(T, out):
 
 
 def build_times():
-    t = time.perf_counter()
-    pt.build_property_tables("n-heptane", "air", BAR)
-    first = time.perf_counter() - t
-    times = {}
-    for fluid in F.available_fluids():
-        for p in (BAR, 5 * BAR, 20 * BAR):
-            if p >= F.load_fluid(fluid).p_critical:
-                continue
-            best = math.inf
-            for _ in range(3):
-                pt.build_property_tables.cache_clear()
-                with warnings.catch_warnings():
-                    warnings.simplefilter("ignore", F.PropertyWarning)
-                    best = min(best, pt.build_property_tables(fluid, "air", p).build_time_s)
-            times[f"{fluid} {p / BAR:g} bar"] = best
-    return {"first_build_in_process_s": first, "best_of_3_s": times}
+    """Fresh builds (the disk cache off), best of 3 per case, and what a repeated case pays instead:
+    the read of its tables from the disk cache (table_cache.py)."""
+    previous = os.environ.get(table_cache.CACHE_ENV)
+    os.environ[table_cache.CACHE_ENV] = "off"
+    try:
+        pt.build_property_tables.cache_clear()
+        t = time.perf_counter()
+        pt.build_property_tables("n-heptane", "air", BAR)
+        first = time.perf_counter() - t
+        times = {}
+        for fluid in F.available_fluids():
+            for p in (BAR, 5 * BAR, 20 * BAR):
+                if p >= F.load_fluid(fluid).p_critical:
+                    continue
+                best = math.inf
+                for _ in range(3):
+                    pt.build_property_tables.cache_clear()
+                    with warnings.catch_warnings():
+                        warnings.simplefilter("ignore", F.PropertyWarning)
+                        best = min(best, pt.build_property_tables(fluid, "air", p).build_time_s)
+                times[f"{fluid} {p / BAR:g} bar"] = best
+        with tempfile.TemporaryDirectory() as cache:
+            os.environ[table_cache.CACHE_ENV] = cache
+            pt.build_property_tables.cache_clear()
+            pt.build_property_tables("n-heptane", "air", BAR)
+            pt.build_property_tables.cache_clear()
+            t = time.perf_counter()
+            pt.build_property_tables("n-heptane", "air", BAR)
+            hit = time.perf_counter() - t
+    finally:
+        if previous is None:
+            os.environ.pop(table_cache.CACHE_ENV)
+        else:
+            os.environ[table_cache.CACHE_ENV] = previous
+        pt.build_property_tables.cache_clear()
+    return {"first_build_in_process_s": first, "best_of_3_s": times, "disk_cache_read_s": hit}
 
 
 def interpolation_errors(rng):
