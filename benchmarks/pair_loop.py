@@ -21,6 +21,7 @@ import numpy as np
 from numba import njit, prange
 
 from dropwall.sph.kernels import KERNEL_IDS, kernel_dwdq, kernel_norm, kernel_value
+from dropwall.sph.neighbours import bin_particles
 
 KERNEL = KERNEL_IDS["hyperbolic"]
 SMOOTHING_RATIO = 1.3
@@ -29,25 +30,25 @@ RHO0, C0, GAMMA = 1000.0, 10.0, 7.0
 
 @njit(cache=True)
 def _bin(x, lower, cell, ncell):
-    """Counting sort by cell: (cell_start, order, integer cell coordinates of each particle)."""
+    """Counting sort by cell (dropwall's bin_particles): (cell_start, order, cell coordinates)."""
     n, dim = x.shape
+    origin, size, box = np.zeros(3), np.ones(3), np.zeros(3)
+    origin[:dim], size[:dim] = lower, cell
+    start, order = bin_particles(x, dim, origin, size, ncell, box)
     coords = np.zeros((n, 3), dtype=np.int64)
-    linear = np.empty(n, dtype=np.int64)
-    total = ncell[0] * ncell[1] * ncell[2]
-    start = np.zeros(total + 1, dtype=np.int64)
     for i in range(n):
         for d in range(dim):
             coords[i, d] = min(max(int((x[i, d] - lower[d]) / cell), 0), ncell[d] - 1)
-        linear[i] = (coords[i, 0] * ncell[1] + coords[i, 1]) * ncell[2] + coords[i, 2]
-        start[linear[i] + 1] += 1
-    for c in range(total):
-        start[c + 1] += start[c]
-    fill = start[:-1].copy()
-    order = np.empty(n, dtype=np.int64)
-    for i in range(n):
-        order[fill[linear[i]]] = i
-        fill[linear[i]] += 1
     return start, order, coords
+
+
+@njit(cache=True, inline="always")
+def _cell_around(coords, a, ncell, o0, o1, o2):
+    """Linear index of the cell at offset (o0, o1, o2) from particle a's, or -1 outside the grid."""
+    c0, c1, c2 = coords[a, 0] + o0, coords[a, 1] + o1, coords[a, 2] + o2
+    if c0 < 0 or c0 >= ncell[0] or c1 < 0 or c1 >= ncell[1] or c2 < 0 or c2 >= ncell[2]:
+        return -1
+    return (c0 * ncell[1] + c1) * ncell[2] + c2
 
 
 @njit(parallel=True, cache=True)
@@ -59,18 +60,11 @@ def _density(x, m, start, order, coords, ncell, h, norm, rho, pairs):
         total = m[a] * kernel_value(KERNEL, 0.0, norm)
         count = 0
         for o0 in range(-1, 2):
-            c0 = coords[a, 0] + o0
-            if c0 < 0 or c0 >= ncell[0]:
-                continue
             for o1 in range(-1, 2):
-                c1 = coords[a, 1] + o1
-                if c1 < 0 or c1 >= ncell[1]:
-                    continue
                 for o2 in range(-z_reach, z_reach + 1):
-                    c2 = coords[a, 2] + o2
-                    if c2 < 0 or c2 >= ncell[2]:
+                    c = _cell_around(coords, a, ncell, o0, o1, o2)
+                    if c < 0:
                         continue
-                    c = (c0 * ncell[1] + c1) * ncell[2] + c2
                     for k in range(start[c], start[c + 1]):
                         b = order[k]
                         r2 = 0.0
@@ -94,18 +88,11 @@ def _force(x, m, rho, p, start, order, coords, ncell, h, norm, acc):
         f2 = 0.0
         pa = p[a] / (rho[a] * rho[a])
         for o0 in range(-1, 2):
-            c0 = coords[a, 0] + o0
-            if c0 < 0 or c0 >= ncell[0]:
-                continue
             for o1 in range(-1, 2):
-                c1 = coords[a, 1] + o1
-                if c1 < 0 or c1 >= ncell[1]:
-                    continue
                 for o2 in range(-z_reach, z_reach + 1):
-                    c2 = coords[a, 2] + o2
-                    if c2 < 0 or c2 >= ncell[2]:
+                    c = _cell_around(coords, a, ncell, o0, o1, o2)
+                    if c < 0:
                         continue
-                    c = (c0 * ncell[1] + c1) * ncell[2] + c2
                     for k in range(start[c], start[c + 1]):
                         b = order[k]
                         d0 = x[a, 0] - x[b, 0]
