@@ -14,9 +14,9 @@ Definitions (DESIGN.md Sec. 7), for positions in the wall frame (wall plane z = 
   (friends-of-friends); the main body is the largest.
 """
 import numpy as np
-from scipy.sparse import coo_matrix
-from scipy.sparse.csgraph import connected_components
-from scipy.spatial import cKDTree
+from numba import njit
+
+from .sph.neighbours import Grid, pair_list
 
 CONTACT_LAYER = 1.5
 LINK_LENGTH = 1.5
@@ -24,14 +24,46 @@ MIN_DROPLET_PARTICLES = 4   # smaller clusters are counted as stray particles, n
 
 
 def droplet_labels(x, dx):
-    """Label of the connected component of every particle and the label of the largest one."""
-    tree = cKDTree(x)
-    pairs = tree.query_pairs(LINK_LENGTH * dx, output_type="ndarray")
-    n = x.shape[0]
-    graph = coo_matrix((np.ones(len(pairs)), (pairs[:, 0], pairs[:, 1])), shape=(n, n))
-    _, labels = connected_components(graph, directed=False)
+    """Label of the connected component of every particle, the label of the largest one, and the size
+    of each component: friends-of-friends over the cell-list pairs within LINK_LENGTH dx, joined by
+    union-find (4 bytes per link, where a sparse-graph route takes about 500 bytes per particle)."""
+    n, dim = x.shape
+    radius = LINK_LENGTH * dx
+    g = Grid(x.min(axis=0), x.max(axis=0), radius, np.zeros(dim))
+    start, nbr = pair_list(x, x, dim, g.origin, g.cell_size, g.ncell, g.box, radius, True)
+    labels = _components(start, nbr, n)
     counts = np.bincount(labels)
     return labels, int(np.argmax(counts)), counts
+
+
+@njit(cache=True)
+def _root(parent, a):
+    """Root of a's set, halving the path on the way (Tarjan 1975)."""
+    while parent[a] != a:
+        parent[a] = parent[parent[a]]
+        a = parent[a]
+    return a
+
+
+@njit(cache=True)
+def _components(start, nbr, n):
+    """Component labels 0 .. K-1 (in order of first particle) of the graph given as neighbour lists."""
+    parent = np.arange(n)
+    for a in range(n):
+        for k in range(start[a], start[a + 1]):
+            ra, rb = _root(parent, a), _root(parent, nbr[k])
+            if ra != rb:
+                parent[max(ra, rb)] = min(ra, rb)
+    labels = np.empty(n, dtype=np.int64)
+    label_of_root = np.full(n, -1, dtype=np.int64)
+    count = 0
+    for a in range(n):
+        r = _root(parent, a)
+        if label_of_root[r] < 0:
+            label_of_root[r] = count
+            count += 1
+        labels[a] = label_of_root[r]
+    return labels
 
 
 def _lateral_diameter(points, dim, dx):

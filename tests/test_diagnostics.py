@@ -43,3 +43,23 @@ def rows(*flags):
 ])
 def test_regime_rules(series, regime):
     assert classify_regime(series) == regime
+
+
+@pytest.mark.parametrize("dim", [2, 3])
+def test_droplet_labels_match_scipy_connected_components(dim, rng):
+    """Friends-of-friends by union-find over cell-list pairs against scipy's sparse-graph components on a
+    random cloud dense enough to give many clusters of many sizes."""
+    from scipy.sparse import coo_matrix
+    from scipy.sparse.csgraph import connected_components
+    from scipy.spatial import cKDTree
+
+    dx = 0.1
+    x = rng.uniform(0.0, 2.0 if dim == 3 else 8.0, (1500, dim))     # about 2 links per particle
+    labels, main, counts = droplet_labels(x, dx)
+    pairs = cKDTree(x).query_pairs(1.5 * dx, output_type="ndarray")
+    graph = coo_matrix((np.ones(len(pairs)), (pairs[:, 0], pairs[:, 1])), shape=(len(x), len(x)))
+    k, reference = connected_components(graph, directed=False)
+    assert 20 < k < len(x) and len(counts) == k
+    # the same partition: every reference component maps onto exactly one of ours, and back
+    assert len(set(zip(labels, reference))) == k
+    assert counts[main] == np.bincount(reference).max()

@@ -92,7 +92,7 @@ class Integrator:
         self.normal = np.zeros((state.n_fluid, 3))
         self.wall_gap = np.full(state.n_fluid, np.inf)
         self.wall_dir = np.zeros((state.n_fluid, 3))
-        self.ws = Workspace(state.n_fluid, dim)
+        self.ws = Workspace(state.n_fluid, dim, half_kick=scheme == "leapfrog")
         self.box = np.zeros(3)
         self.periodic_lower = np.zeros(3)
         if periodic is not None:
@@ -207,9 +207,9 @@ class Integrator:
         for attempt in range(2):
             lists = self._current_neighbours(state)
             trial = self._leapfrog if self.scheme == "leapfrog" else self._predictor_corrector
-            dt, limit, x_probe, x_new, v_new, rho_new, rates_new = trial(state, t_end, lists)
+            dt, limit, reach_mid, x_new, v_new, rho_new, rates_new = trial(state, t_end, lists)
             with self.times("checks"):
-                reach = self._moved(x_new) if x_probe is x_new else max(self._moved(x_probe), self._moved(x_new))
+                reach = max(reach_mid, self._moved(x_new))
             if reach <= 0.5 * SKIN * self.prm.h:
                 break
             self._lists = None
@@ -259,23 +259,28 @@ class Integrator:
                                 speed_max, dt, scratch)
 
     def _predictor_corrector(self, state, t_end, lists):
-        """The predictor-corrector from the current state into the workspace, without touching the state."""
+        """The predictor-corrector from the current state into the workspace, without touching the state.
+        The midpoint lives in the new-state arrays until the corrector overwrites it; how far it carried
+        the particles from the list build is returned first (the step's other probe of the skin)."""
         ws = self.ws
         acc0, drho0 = self._rates(state, state.x, state.v, state.rho, lists, ws.acc0, ws.drho0)
         dt, limit, speed_max = self._choose_step(state, t_end, acc0)
         half = 0.5 * dt
+        x_mid, v_mid, rho_mid = ws.x_new, ws.v_new, ws.rho_new
         with self.times("integration"):
-            axpy(ws.x_mid, state.x, half, state.v)
-            axpy(ws.v_mid, state.v, half, acc0)
-            axpy(ws.rho_mid, state.rho, half, drho0)
-        acc1, drho1 = self._rates(state, ws.x_mid, ws.v_mid, ws.rho_mid, lists, ws.acc1, ws.drho1)
+            axpy(x_mid, state.x, half, state.v)
+            axpy(v_mid, state.v, half, acc0)
+            axpy(rho_mid, state.rho, half, drho0)
+        with self.times("checks"):
+            reach_mid = self._moved(x_mid)
+        acc1, drho1 = self._rates(state, x_mid, v_mid, rho_mid, lists, ws.acc1, ws.drho1)
         with self.times("integration"):
             axpy(ws.v_new, state.v, dt, acc1)
             axpy(ws.x_new, state.x, half, state.v)           # x + dt (v + v')/2
             axpy(ws.x_new, ws.x_new, half, ws.v_new)
             axpy(ws.rho_new, state.rho, dt, drho1)
         self._shift(state, ws.x_new, ws.rho_new, lists, max(speed_max, max_norm(ws.v_new)), dt, ws.acc0)
-        return dt, limit, ws.x_mid, ws.x_new, ws.v_new, ws.rho_new, None
+        return dt, limit, reach_mid, ws.x_new, ws.v_new, ws.rho_new, None
 
     def _leapfrog(self, state, t_end, lists):
         """Kick-drift-kick from the current state into the workspace, without touching the state; its
@@ -289,17 +294,17 @@ class Integrator:
         dt, limit, speed_max = self._choose_step(state, t_end, acc0)
         half = 0.5 * dt
         with self.times("integration"):
-            axpy(ws.v_mid, state.v, half, acc0)                # the half kick
-            axpy(ws.rho_mid, state.rho, half, drho0)
-            axpy(ws.x_new, state.x, dt, ws.v_mid)              # the drift
+            axpy(ws.v_half, state.v, half, acc0)               # the half kick
+            axpy(ws.rho_half, state.rho, half, drho0)
+            axpy(ws.x_new, state.x, dt, ws.v_half)             # the drift
             axpy(ws.v_new, state.v, dt, acc0)                  # predicted v and rho for the rates at x'
             axpy(ws.rho_new, state.rho, dt, drho0)
         self._shift(state, ws.x_new, ws.rho_new, lists, max(speed_max, max_norm(ws.v_new)), dt, ws.acc1)
         acc1, drho1 = self._rates(state, ws.x_new, ws.v_new, ws.rho_new, lists, ws.acc1, ws.drho1)
         with self.times("integration"):
-            axpy(ws.v_new, ws.v_mid, half, acc1)               # the second half kick
-            axpy(ws.rho_new, ws.rho_mid, half, drho1)
-        return dt, limit, ws.x_new, ws.x_new, ws.v_new, ws.rho_new, (acc1, drho1)
+            axpy(ws.v_new, ws.v_half, half, acc1)              # the second half kick
+            axpy(ws.rho_new, ws.rho_half, half, drho1)
+        return dt, limit, 0.0, ws.x_new, ws.v_new, ws.rho_new, (acc1, drho1)
 
     # -- checks -----------------------------------------------------------------------------------
     def _check_step(self, state, dt, limit):
