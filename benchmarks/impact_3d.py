@@ -99,9 +99,7 @@ def worker(target, threads, steps, repeats, scheme):
         prm = scene.prm
         pressure_field(prm.eos, state.rho, prm.rho0, prm.c0, prm.gamma, prm.p_back, p)
         props = integ.properties
-        SnapshotSeries(tmp).write(0.0, state, p, {"temperature": state.T, "viscosity": props.mu,
-                                                  "conductivity": props.k, "heat_capacity": props.cp,
-                                                  "surface_tension": props.sigma})
+        SnapshotSeries(tmp).write(0.0, state, p, {"temperature": state.T, **props.fields()})
     per_step = float(np.median(blocks)) / steps
     n, nw = state.n_fluid, state.n_wall
     pairs = float(np.median(interactions))

@@ -294,10 +294,6 @@ class Gas(_Card):
             "cp": q("cp", "C", "T", T, "P", p),
         }
 
-    def check_state(self, T: float, p: float) -> None:
-        """Raise PropertyError unless (T [K], p [Pa]) is in the ambient-gas range (no property query)."""
-        self._check_state(T, p)
-
     def _check_state(self, T: float, p: float) -> tuple[float, float]:
         T = _positive_input(self.name, "temperature", T, "K")
         p = _positive_input(self.name, "pressure", p, "Pa")

@@ -19,8 +19,3 @@ class PhaseTimes:
         finally:
             self.seconds[name] = self.seconds.get(name, 0.0) + time.perf_counter() - start
             self.calls[name] = self.calls.get(name, 0) + 1
-
-    def fractions(self):
-        """name -> share of the total timed wall time."""
-        total = sum(self.seconds.values())
-        return {k: (v / total if total > 0 else 0.0) for k, v in self.seconds.items()}

@@ -107,9 +107,7 @@ def run_case(case, out_dir, resume=False, progress=None):
         p = np.empty_like(state.rho)
         prm = scene.prm
         pressure_field(prm.eos, state.rho, prm.rho0, prm.c0, prm.gamma, prm.p_back, p)
-        snapshots.write(t_rel, state, p, {"temperature": state.T, "viscosity": props.mu,
-                                          "conductivity": props.k, "heat_capacity": props.cp,
-                                          "surface_tension": props.sigma})
+        snapshots.write(t_rel, state, p, {"temperature": state.T, **props.fields()})
         meta = {"case_digest": digest, "rows": rows, "snapshots": snapshots.entries,
                 "limit_counts": integ.limit_counts, "wall_time_s": wall_time()}
         save_checkpoint(out / CHECKPOINT, state, meta)

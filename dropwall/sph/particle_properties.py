@@ -59,5 +59,5 @@ class ParticleProperties:
         self.sigma_max = float(self.sigma.max()) if self.sigma.size else 0.0
 
     def fields(self):
-        """name -> array, for particle output."""
-        return {"mu": self.mu, "k": self.k, "cp": self.cp, "sigma": self.sigma}
+        """Snapshot field name -> array (SI units)."""
+        return {"viscosity": self.mu, "conductivity": self.k, "heat_capacity": self.cp, "surface_tension": self.sigma}
