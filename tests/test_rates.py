@@ -5,6 +5,7 @@ from hypothesis import given, settings, strategies as st
 
 from dropwall.sph.integrator import Integrator
 from dropwall.sph.params import gradient_lattice_factor, make_params, viscous_lattice_factor
+from dropwall.sph.gradient_correction import correction_matrices
 from dropwall.sph.rates import fluid_rates
 from dropwall.sph.state import ParticleState
 from dropwall.geometry import box_lattice
@@ -96,10 +97,15 @@ def test_pressure_gradient_is_exact_for_a_hydrostatic_field_on_the_lattice(dim):
     p = 1.0e3 - rho0 * g * state.x[:, -1]
     acc, drho = np.empty_like(x), np.empty(n)
     empty = np.zeros((0, dim))
+    correction = np.empty((n, 3, 3))
+    correction_matrices(state.x, state.m, state.rho, empty, np.zeros(0), np.zeros(0), ffs, ff, fws, fw, np.zeros(3),
+                        prm, correction)
     fluid_rates(state.x, state.v, state.rho, p, state.m, np.zeros(n), np.zeros(n, np.int8), empty, empty, empty,
                 np.zeros(0), np.zeros(0), np.zeros(0), empty, np.zeros(0), np.zeros((0, 3)), ffs, ff, fws, fw,
-                np.zeros(3), prm, acc, drho, np.zeros((n, 3)), np.zeros(n), np.zeros((n, 3)))
-    centre = np.all(np.abs(state.x - 6 * dx) < 3 * dx, axis=1)
+                np.zeros(3), prm, acc, drho, np.zeros((n, 3)), np.zeros(n), np.zeros((n, 3)), correction)
+    # exact where a particle and all its neighbours have full support, i.e. the same L = c I of the
+    # corrected pressure force (gradient_correction.py): more than 2.6 + 1.9 dx inside the block
+    centre = np.all(np.abs(state.x - 6 * dx) < 2 * dx, axis=1)
     assert acc[centre, -1] == pytest.approx(np.full(centre.sum(), g), rel=1e-9)
 
 

@@ -83,8 +83,8 @@ def test_laplace_in_gas_quick():
 
 
 def test_oscillation_2d_quick_period():
-    # at R/dx = 10 the period is within 2 % of Lamb's; the error grows to 6.5 % at R/dx = 20 (README,
-    # "still weak"), so this bound only guards against a broken restoring force
+    # the ladder of the full validation: +5.4 % at R/dx = 10 (the surface layer's O(dx/R) share), +0.5 %
+    # at 20, -2.3 % and -2.2 % at 30 and 40; at 10 this bound guards against a broken restoring force
     result = REGISTRY["oscillation-2d"].run(quick=True)
     assert result["error"] <= 0.10
 
@@ -123,3 +123,15 @@ def test_basilisk_comparison_on_a_known_curve():
     assert (beta_max, beta_max_ref, t_peak) == (4.2, 4.0, pytest.approx(2e-3))
     # differences 0, 0.2, 0.2 over t <= 2 ms: RMS 0.163, over beta_max_ref 4
     assert rms == pytest.approx(math.sqrt(0.08 / 3) / 4.0)
+
+
+def test_oscillation_period_fit_recovers_a_damped_sine_over_an_odd_number_of_half_periods():
+    # 2.5 periods sampled 100 times each, damped 3 % per period, offset by 1 % of the amplitude: the
+    # record's mean is 13 % of the amplitude, which biased the zero crossings the validation used before
+    from dropwall.validations.oscillation import damped_sine, period_from_fit
+    period = 9.56e-3
+    t = np.linspace(0.0, 2.5 * period, 251)
+    signal = damped_sine(t, 2.0, 0.03 / period, 2.0 * np.pi / period, 0.0, 0.02)
+    fitted, decay = period_from_fit(t, signal, 1.1 * period)
+    assert fitted == pytest.approx(period, rel=1e-6)
+    assert decay * period == pytest.approx(0.03, rel=1e-4)

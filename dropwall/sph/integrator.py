@@ -28,6 +28,7 @@ from .particle_properties import ParticleProperties
 from .phases import GAS, LIQUID, phase_pressure_field
 from .checks import count_inadmissible, max_displacement
 from .neighbours import Grid, bin_particles, pair_list_binned, transpose_pairs
+from .gradient_correction import correction_matrices
 from .rates import fluid_rates
 from .shifting import shift_positions
 from .state import SimulationUnstable, WallFields
@@ -95,7 +96,7 @@ class Integrator:
         self.normal = np.zeros((state.n_fluid, 3))
         self.wall_gap = np.full(state.n_fluid, np.inf)
         self.wall_dir = np.zeros((state.n_fluid, 3))
-        self.ws = Workspace(state.n_fluid, dim, half_kick=scheme == "leapfrog")
+        self.ws = Workspace(state.n_fluid, dim, half_kick=scheme == "leapfrog", correction=prm.pressure_correction)
         self.box = np.zeros(3)
         self.periodic_lower = np.zeros(3)
         if periodic is not None:
@@ -186,10 +187,15 @@ class Integrator:
                 extrapolate_wall_state(state.wall_x, state.wall_v, w.a, x, v, rho, p, phase, only, wfs, wf,
                                        lists.active_walls, self.box, prm, state.wall_volume, fields.p, fields.rho,
                                        fields.m, fields.v_noslip)
+        correction = self.ws.correction
+        if prm.pressure_correction:
+            with self.times("gradient_correction"):
+                correction_matrices(x, state.m, rho, state.wall_x, w.m, w.rho, ffs, ff, fws, fw, self.box, prm,
+                                    correction)
         with self.times("fluid_rates"):
             fluid_rates(x, v, rho, p, state.m, self.properties.mu, phase, state.wall_x, state.wall_v, w.v_noslip, w.rho,
                         w.p, w.m, wg.v_noslip, wg.p, self.wall_unit_normal, ffs, ff, fws, fw, self.box, prm, acc,
-                        drho, self.normal, self.wall_gap, self.wall_dir)
+                        drho, self.normal, self.wall_gap, self.wall_dir, correction)
         if prm.sigma > 0.0:
             with self.times("curvature_csf"):
                 surface_tension_acceleration(x, state.m, rho, self.properties.sigma, self.normal, self.wall_gap,

@@ -44,6 +44,7 @@ class SPHParams(NamedTuple):
     rho0_gas: float       # reference density of the gas (kg/m^3), its sound speed (m/s) and Tait exponent
     c0_gas: float
     gamma_gas: float
+    pressure_correction: bool  # kernel-gradient-corrected pressure force (gradient_correction.py)
 
     @property
     def c_max(self):
@@ -100,10 +101,11 @@ def viscous_lattice_factor(kernel, dim, smoothing_ratio):
 
 def make_params(dim, kernel, dx, smoothing_ratio, rho0, c0, eos="tait", gamma=7.0, p_back=0.0, mu=0.0,
                 alpha=0.0, beta=0.0, delta=0.0, gravity=(0.0, 0.0, 0.0), shift=0.0, sigma=0.0, contact_angle=None,
-                rho0_gas=None):
+                rho0_gas=None, pressure_correction=True):
     """An :class:`SPHParams` from names and physical values; ``gravity`` has one component per axis,
     ``contact_angle`` (degrees, through the liquid) switches wetting on when surface tension is on;
-    ``rho0_gas`` (kg/m^3) switches the liquid-gas forms on, the gas's sound speed from phases.py."""
+    ``rho0_gas`` (kg/m^3) switches the liquid-gas forms on, the gas's sound speed from phases.py;
+    ``pressure_correction`` the corrected pressure force of gradient_correction.py (single phase only)."""
     kid = KERNEL_IDS[kernel]
     h = smoothing_ratio * dx
     g = list(gravity) + [0.0] * (3 - len(gravity))
@@ -118,4 +120,5 @@ def make_params(dim, kernel, dx, smoothing_ratio, rho0, c0, eos="tait", gamma=7.
                      cos_theta=math.cos(math.radians(contact_angle or 90.0)),
                      sin_theta=math.sin(math.radians(contact_angle or 90.0)),
                      multiphase=rho0_gas is not None, rho0_gas=rho0_gas or rho0,
-                     c0_gas=gas_sound_speed(c0, rho0, rho0_gas) if rho0_gas else c0, gamma_gas=GAMMA_GAS)
+                     c0_gas=gas_sound_speed(c0, rho0, rho0_gas) if rho0_gas else c0, gamma_gas=GAMMA_GAS,
+                     pressure_correction=pressure_correction and rho0_gas is None)

@@ -45,6 +45,18 @@ def pressure_term(m_b, p_rho2_a, p_rho2_b, fab):
 
 
 @njit(cache=True, inline="always")
+def corrected_pressure_term(m_b, p_rho2_a, p_rho2_b, fab, corr_b, d0, d1, d2):
+    """Symmetric pressure force with the corrected kernel gradient (gradient_correction.py),
+    -m_b (p_a/rho_a^2 L_a + p_b/rho_b^2 L_b) grad_a W_ab, split as (s, f): s multiplies x_ab and is
+    summed before L_a is applied once per particle; f (three components) is the L_b part."""
+    s_b = -m_b * p_rho2_b * fab
+    f0 = s_b * (corr_b[0, 0] * d0 + corr_b[0, 1] * d1 + corr_b[0, 2] * d2)
+    f1 = s_b * (corr_b[1, 0] * d0 + corr_b[1, 1] * d1 + corr_b[1, 2] * d2)
+    f2 = s_b * (corr_b[2, 0] * d0 + corr_b[2, 1] * d1 + corr_b[2, 2] * d2)
+    return -m_b * p_rho2_a * fab, f0, f1, f2
+
+
+@njit(cache=True, inline="always")
 def laminar_viscosity_term(m_b, mu_a, mu_b, rho_a, rho_b, r2_fab, r2_eps):
     """Laminar viscosity of Morris, Fox & Zhu 1997 (J. Comput. Phys. 136:214, Eq. (8)) with the harmonic
     mean of Cleary 1998 (Appl. Math. Model. 22:981): scalar multiplying v_ab,
@@ -112,7 +124,8 @@ def _pair(prm, fluid_pair, same_phase, a_liquid, a_m, a_rho, a_p, a_p_rho2, a_hy
         along_x = interphase_pressure_term(a_m, a_m / a_rho, b_m / b_rho, a_p, b_p, a_rho, b_rho, grad)
     else:
         drho = continuity_term(b_m, xab_dot_vcont, grad)
-        along_x = pressure_term(b_m, a_p_rho2, b_p_rho2, grad)
+        # with the corrected gradient fluid_rates adds the pressure force itself
+        along_x = 0.0 if prm.pressure_correction else pressure_term(b_m, a_p_rho2, b_p_rho2, grad)
     if prm.delta > 0.0 and fluid_pair and same_phase:
         drho += density_diffusion_term(prm.delta, h, a_c0, a_rho, b_rho, a_hydro * g_dot_xab, b_m / b_rho,
                                        r2_fab, r2_eps)
@@ -169,7 +182,7 @@ def _neighbour_share(prm, fluid_pair, a_phase, xa0, xa1, xa2, va0, va1, va2, a_m
 
 @njit(parallel=True, cache=True)
 def fluid_rates(x, v, rho, p, m, mu, phase, xw, vw, vw_noslip, rhow, pw, mw, vw_noslip_gas, pw_gas, wall_unit_normal,
-                ff_start, ff, fw_start, fw, box, prm, acc, drho, normal, wall_gap, wall_dir):
+                ff_start, ff, fw_start, fw, box, prm, acc, drho, normal, wall_gap, wall_dir, correction):
     """Fill ``acc`` (m/s^2, shape (N, dim)) and ``drho`` (kg/m^3/s) of the fluid particles; ``mu`` (Pa s)
     is the viscosity of each fluid particle (prm.mu > 0 switches the viscous term on), ``phase`` its
     phase (phases.py; read only with prm.multiphase, when the liquid-gas forms replace the free-surface
@@ -187,6 +200,10 @@ def fluid_rates(x, v, rho, p, m, mu, phase, xw, vw, vw_noslip, rhow, pw, mw, vw_
     gas takes the wall state extrapolated from the gas alone, ``pw_gas`` and ``vw_noslip_gas`` (walls.py),
     and the liquid the one from the liquid alone (single phase: pass pw and vw_noslip again). Pairs from the
     neighbour skin beyond the kernel support are skipped before any work.
+
+    With prm.pressure_correction the pressure force takes the corrected gradient L_a grad_a W_ab,
+    ``correction`` (N, 3, 3) holding L_a (gradient_correction.correction_matrices); a wall particle's
+    pressure enters through L_a of its fluid neighbour (the wall's reaction is not integrated).
     """
     n = x.shape[0]
     dim = prm.dim
@@ -211,6 +228,10 @@ def fluid_rates(x, v, rho, p, m, mu, phase, xw, vw, vw_noslip, rhow, pw, mw, vw_
         rho0_a, c0_a, gamma_a = phase_eos(prm, a_phase)
         a_hydro = rho[a] / sound_speed_squared(prm.eos, rho[a], rho0_a, c0_a, gamma_a) if prm.delta > 0.0 else 0.0
         a_colour = colour and a_phase == LIQUID
+        corrected = prm.pressure_correction
+        q0 = 0.0            # sum of the p_a terms of the corrected pressure force, before L_a
+        q1 = 0.0
+        q2 = 0.0
         for k in range(ff_start[a], ff_start[a + 1]):
             b = ff[k]
             s0, s1, s2, dr, fab, d0, d1, d2, _ = _neighbour_share(prm, True, a_phase, xa0, xa1, xa2, va0, va1, va2,
@@ -221,6 +242,14 @@ def fluid_rates(x, v, rho, p, m, mu, phase, xw, vw, vw_noslip, rhow, pw, mw, vw_
             f1 += s1
             f2 += s2
             drho_a += dr
+            if corrected and fab != 0.0:
+                sa, c0, c1, c2 = corrected_pressure_term(m[b], p_rho2[a], p_rho2[b], fab, correction[b], d0, d1, d2)
+                q0 += sa * d0
+                q1 += sa * d1
+                q2 += sa * d2
+                f0 += c0
+                f1 += c1
+                f2 += c2
             if a_colour and (not prm.multiphase or phase[b] == LIQUID):
                 cg = fab * m[b] / rho[b]
                 n0 += cg * d0
@@ -242,6 +271,11 @@ def fluid_rates(x, v, rho, p, m, mu, phase, xw, vw, vw_noslip, rhow, pw, mw, vw_
             f1 += s1
             f2 += s2
             drho_a += dr
+            if corrected and fab != 0.0:
+                sa = -mw[b] * (p_rho2[a] + pw_rho2[b]) * fab
+                q0 += sa * d0
+                q1 += sa * d1
+                q2 += sa * d2
             if not a_colour:
                 continue
             cg = fab * mw[b] / rhow[b]
@@ -255,6 +289,11 @@ def fluid_rates(x, v, rho, p, m, mu, phase, xw, vw, vw_noslip, rhow, pw, mw, vw_
                 wall_dir[a, 0], wall_dir[a, 1], wall_dir[a, 2] = e0, e1, e2
         if colour:
             normal[a, 0], normal[a, 1], normal[a, 2] = n0, n1, n2
+        if corrected:
+            la = correction[a]
+            f0 += la[0, 0] * q0 + la[0, 1] * q1 + la[0, 2] * q2
+            f1 += la[1, 0] * q0 + la[1, 1] * q1 + la[1, 2] * q2
+            f2 += la[2, 0] * q0 + la[2, 1] * q1 + la[2, 2] * q2
         acc[a, 0] = f0 + g[0]
         acc[a, 1] = f1 + g[1]
         if dim == 3:

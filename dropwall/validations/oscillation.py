@@ -9,14 +9,20 @@ mode-2 potential flow u = a (x, -y) (2-D) or u = a (-x/2, -y/2, z) (3-D), a = 0.
 shape amplitude of about 5 % of R (linear regime). The viscosity, 1 mPa s, damps the mode at a
 rate gamma ~ 5 nu / R^2 = 0.7 % of omega, which lowers the frequency by a factor sqrt(1 - (gamma/
 omega)^2) = 1 - 3e-5: negligible. The sound speed is 20 x the capillary speed so that the
-compressibility of the liquid shifts the period by well under 1 %. Measured: the period from the
-zero crossings of the deformation moment sum m (x^2 - y^2) (2-D) or sum m (z^2 - (x^2 + y^2)/2)
-(3-D) over ``PERIODS`` periods. Target (issue 3): error <= 5 %.
+compressibility of the liquid shifts the period by well under 1 %. Measured: the period of a
+least-squares fit of a damped sinusoid A exp(-g t) sin(w t + phi) + c to the deformation moment
+sum m (x^2 - y^2) (2-D) or sum m (z^2 - (x^2 + y^2)/2) (3-D) over ``PERIODS`` periods. (Zero
+crossings after subtracting the record's mean, used before, are biased when the record holds an odd
+number of half periods: the mean of 2.5 periods of a sine is 13 % of its amplitude, which moved
+alternate crossings by 2 % of a period; at R/dx = 20 the crossings gave 6.5 %, the fit 5.4 %.)
+Besides the validated resolution, the result holds a ladder of R/dx (``LADDER``) with the error and
+the wall time of each. Target (issue 3): error <= 5 %.
 """
 import math
 from types import SimpleNamespace
 
 import numpy as np
+from scipy.optimize import curve_fit
 
 from .common import advance, figure, finish
 from .drops import RADIUS, RHO, SIGMA, free_drop
@@ -28,6 +34,7 @@ PERIODS = 2.5
 SOUND_SPEED_FACTOR = 20.0
 RESOLUTION = {2: 20, 3: 15}
 QUICK_RESOLUTION = {2: 10, 3: 8}
+LADDER = {2: (10, 20, 30, 40), 3: (8, 15)}      # R/dx of the convergence table (the validated one included)
 
 
 def rayleigh_omega(dim):
@@ -45,14 +52,17 @@ def deformation(x, m, dim):
     return float(np.sum(m * (d[:, 2] ** 2 - 0.5 * (d[:, 0] ** 2 + d[:, 1] ** 2))))
 
 
-def period_from_crossings(t, signal):
-    """Mean period (s) from the linearly interpolated zero crossings of ``signal`` (two per period)."""
-    s = np.asarray(signal) - np.mean(signal)
-    idx = np.flatnonzero(np.sign(s[:-1]) * np.sign(s[1:]) < 0)
-    crossings = t[idx] - s[idx] * (t[idx + 1] - t[idx]) / (s[idx + 1] - s[idx])
-    if len(crossings) < 3:
-        return float("nan"), crossings
-    return 2.0 * float(np.mean(np.diff(crossings))), crossings
+def damped_sine(t, amplitude, decay, omega, phase, offset):
+    """A exp(-decay t) sin(omega t + phase) + offset."""
+    return amplitude * np.exp(-decay * t) * np.sin(omega * t + phase) + offset
+
+
+def period_from_fit(t, signal, period_guess):
+    """Period (s) and decay rate (1/s) of the least-squares damped sinusoid through ``signal``(t)."""
+    signal = np.asarray(signal)
+    guess = [np.abs(signal).max(), 0.0, 2.0 * math.pi / period_guess, 0.0, 0.0]
+    (_, decay, omega, _, _), _ = curve_fit(damped_sine, t, signal, p0=guess, maxfev=20000)
+    return 2.0 * math.pi / abs(omega), float(decay)
 
 
 def oscillate(dim, radius_over_dx):
@@ -73,15 +83,20 @@ def oscillate(dim, radius_over_dx):
 
     _, wall = advance(state, prm, t_end, every=period_ref / 100, callback=sample)
     t, moment = np.array(t), np.array(moment)
-    period, crossings = period_from_crossings(t, moment)
+    period, decay = period_from_fit(t, moment, period_ref)
     return {"dim": dim, "radius_over_dx": radius_over_dx, "period_s": period, "period_ref_s": period_ref,
-            "error": abs(period - period_ref) / period_ref, "particles": state.n_fluid, "steps": state.step,
-            "wall_time_s": wall, "crossings_s": crossings.tolist(),
-            "history": {"t_s": t.tolist(), "moment": moment.tolist()}}
+            "error": abs(period - period_ref) / period_ref, "signed_error": (period - period_ref) / period_ref,
+            "decay_per_period": decay * period_ref, "particles": state.n_fluid, "steps": state.step,
+            "wall_time_s": wall, "history": {"t_s": t.tolist(), "moment": moment.tolist()}}
 
 
 def run_dim(dim, quick=False):
-    res = oscillate(dim, (QUICK_RESOLUTION if quick else RESOLUTION)[dim])
+    resolution = (QUICK_RESOLUTION if quick else RESOLUTION)[dim]
+    res = oscillate(dim, resolution)
+    if not quick:
+        ladder = [res if r == resolution else oscillate(dim, r) for r in LADDER[dim]]
+        res["ladder"] = [{k: rung[k] for k in ("radius_over_dx", "signed_error", "particles", "steps",
+                                               "wall_time_s")} for rung in ladder]
 
     def plot(path):
         with figure(path) as ax:

@@ -1,0 +1,125 @@
+"""Kernel-gradient correction of the pressure force (sph/gradient_correction.py): L_a M_a = I where the
+support is full, the lattice constant at a free surface, pairwise momentum conservation, and the
+point of it: a uniform pressure does no work on an area-preserving strain of the particles."""
+import math
+
+import numpy as np
+import pytest
+
+from dropwall.geometry import box_lattice, lattice_in_ball
+from dropwall.sph.eos import density
+from dropwall.sph.gradient_correction import FULL_SUPPORT_LOW, correction_matrices, smallest_eigenvalue
+from dropwall.sph.integrator import Integrator
+from dropwall.sph.params import make_params
+from dropwall.sph.state import ParticleState
+
+DX, RHO0 = 1.0e-3, 1000.0
+
+
+def _state(x, rho=RHO0):
+    n = len(x)
+    return ParticleState(x=x, v=np.zeros_like(x), rho=np.full(n, rho), m=np.full(n, RHO0 * DX ** x.shape[1]),
+                         ids=np.arange(n), wall_x=np.zeros((0, x.shape[1])), wall_v=np.zeros((0, x.shape[1])),
+                         wall_volume=DX ** x.shape[1])
+
+
+def _matrices(state, prm):
+    """(L_a, M_a) of every particle; M_a summed here directly, in numpy."""
+    integ = Integrator(state, prm)
+    lists = integ._current_neighbours(state)          # sorts the particles
+    (ffs, ff), (fws, fw) = lists.ff, lists.fw
+    n, dim = state.x.shape
+    corr = np.empty((n, 3, 3))
+    empty = np.zeros(0)
+    correction_matrices(state.x, state.m, state.rho, np.zeros((0, dim)), empty, empty, ffs, ff, fws, fw, np.zeros(3),
+                        prm, corr)
+    d = state.x[:, None, :] - state.x[None, :, :]
+    r = np.linalg.norm(d, axis=2)
+    from dropwall.sph.kernels import kernel_dwdq
+    q = r / prm.h
+    inside = (r > 0) & (q < 2.0)
+    fab = np.zeros_like(r)
+    fab[inside] = np.vectorize(lambda s: kernel_dwdq(prm.kernel, s, prm.kernel_norm))(q[inside]) / (prm.h * r[inside])
+    vol = state.m / state.rho
+    mom = -np.einsum("ab,b,abi,abj->aij", fab, vol, d, d)
+    return corr[:, :dim, :dim], mom
+
+
+@pytest.mark.parametrize("dim", [2, 3])
+def test_the_correction_inverts_the_moment_inside_and_is_the_lattice_constant_at_the_surface(dim):
+    rng = np.random.default_rng(3)
+    x = box_lattice(np.zeros(dim), np.full(dim, 8 * DX), DX)
+    x += rng.uniform(-0.1, 0.1, x.shape) * DX       # an arrangement that is no lattice
+    prm = make_params(dim, "wendland_c2", DX, 1.3, RHO0, 20.0)
+    state = _state(x)
+    corr, mom = _matrices(state, prm)
+    lam = np.array([np.linalg.eigvalsh(prm.grad_lattice * m).min() for m in mom])
+    full = lam > 0.95
+    outer = lam < FULL_SUPPORT_LOW
+    assert full.sum() > 10 and outer.sum() > 10
+    eye = np.eye(dim)
+    for a in np.flatnonzero(full):
+        np.testing.assert_allclose(corr[a] @ mom[a], eye, atol=1e-9)
+    for a in np.flatnonzero(outer):
+        np.testing.assert_allclose(corr[a], prm.grad_lattice * eye, rtol=1e-12)
+
+
+@pytest.mark.parametrize("dim", [2, 3])
+def test_smallest_eigenvalue_matches_numpy(dim):
+    rng = np.random.default_rng(7)
+    for _ in range(50):
+        a = rng.normal(size=(3, 3))
+        sym = a + a.T
+        if dim == 2:
+            sym[2, :] = sym[:, 2] = 0.0
+        expected = np.linalg.eigvalsh(sym[:dim, :dim]).min()
+        assert smallest_eigenvalue(sym.copy(), dim) == pytest.approx(expected, rel=1e-9, abs=1e-12)
+
+
+@pytest.mark.parametrize("dim", [2, 3])
+def test_corrected_pressure_force_conserves_momentum(dim):
+    rng = np.random.default_rng(11)
+    x = lattice_in_ball(12 * DX, DX, dim, centre=[0.0] * dim) + rng.uniform(-0.15, 0.15, (1, dim)) * DX
+    x += rng.uniform(-0.15, 0.15, x.shape) * DX
+    prm = make_params(dim, "wendland_c2", DX, 1.3, RHO0, 20.0)
+    state = _state(x)
+    state.rho[:] = RHO0 * (1.0 + 0.01 * rng.uniform(size=len(x)))      # a random pressure field
+    integ = Integrator(state, prm)
+    lists = integ._current_neighbours(state)              # sorts the particles
+    acc, _ = integ._rates(state, state.x, state.v, state.rho, lists)
+    total = np.abs(state.m @ acc).max()
+    scale = (state.m[:, None] * np.abs(acc)).sum(axis=0).max()
+    assert total < 1e-12 * scale
+
+
+def _strain_work(radius_over_dx, correction):
+    """Generalised force sum_a F_a . (x_a, -y_a) of a uniform pressure p0 on a lattice disc strained to
+    (1 + eps, 1 / (1 + eps)), eps = +-0.05, difference over the two, in units of the capillary one
+    3 pi sigma R eps that a drop with p0 = sigma / R feels (oscillation.py)."""
+    p0, dx = 1.0, 1.0
+    radius = radius_over_dx * dx
+    prm = make_params(2, "wendland_c2", dx, 1.3, 1.0, 10.0, pressure_correction=correction)
+    rho = density(prm.eos, p0, prm.rho0, prm.c0, prm.gamma, prm.p_back)
+    q = []
+    for eps in (0.05, -0.05):
+        x = lattice_in_ball(2.0 * radius, dx, 2, centre=[0.0, 0.0]) * np.array([1 + eps, 1 / (1 + eps)])
+        n = len(x)
+        state = ParticleState(x=x, v=np.zeros_like(x), rho=np.full(n, rho), m=np.full(n, rho * dx * dx),
+                              ids=np.arange(n), wall_x=np.zeros((0, 2)), wall_v=np.zeros((0, 2)), wall_volume=1.0)
+        integ = Integrator(state, prm)
+        lists = integ._current_neighbours(state)          # sorts the particles
+        acc, _ = integ._rates(state, state.x, state.v, state.rho, lists)
+        q.append(float(np.sum(state.m * (acc[:, 0] * state.x[:, 0] - acc[:, 1] * state.x[:, 1]))))
+    sigma = p0 * radius
+    return (q[0] - q[1]) / (2.0 * -3.0 * math.pi * sigma * radius * 0.05)
+
+
+def test_uniform_pressure_does_no_work_on_a_strained_arrangement():
+    # the uncorrected form sees the strained lattice's anisotropic moment: a spurious spring of about
+    # a tenth of the capillary one, independent of resolution; the corrected one leaves the part of the
+    # surface layer only, O(dx / R)
+    plain = _strain_work(20, False)
+    corrected = _strain_work(20, True)
+    assert abs(plain) > 0.05
+    assert abs(corrected) < 0.2 * abs(plain)
+    assert abs(corrected) < 0.02
