@@ -8,6 +8,9 @@ Definitions (DESIGN.md Sec. 7), for positions in the wall frame (wall plane z = 
 * ``beta`` (contact spread factor) = D/D0 with D the wetted diameter: in 3-D twice the largest
   wall-parallel distance of a contact particle from the contact patch's centroid, in 2-D the width of
   the contact patch; plus one spacing (a particle stands for dx of liquid, centre to edge dx/2 each side);
+* ``beta_body`` = the same for the contact particles of the main body alone (fragments left out), the
+  quantity an interface-capturing code's contact radius follows as long as its lamella stays whole,
+  so ``beta_body <= beta``;
 * ``beta_extent`` = the same for every liquid particle at any height (largest lateral extent), so that
   ``beta_extent >= beta`` always;
 * droplets = connected components of liquid particles linked within ``LINK_LENGTH`` spacings
@@ -77,7 +80,7 @@ def _lateral_diameter(points, dim, dx):
 
 
 def impact_diagnostics(x, v, m, dx, d0):
-    """One time-series row: beta, beta_extent, height (m), kinetic energy (J), liquid mass (kg), droplets."""
+    """One time-series row: beta, beta_body, beta_extent, height (m), kinetic energy (J), liquid mass (kg), droplets."""
     dim = x.shape[1]
     labels, main, counts = droplet_labels(x, dx)
     body = x[labels == main]
@@ -85,6 +88,7 @@ def impact_diagnostics(x, v, m, dx, d0):
     detached = [c for c in range(len(counts)) if c != main and counts[c] >= MIN_DROPLET_PARTICLES]
     return {
         "beta": _lateral_diameter(x[all_contact], dim, dx) / d0,
+        "beta_body": _lateral_diameter(x[all_contact & (labels == main)], dim, dx) / d0,
         "beta_extent": _lateral_diameter(x, dim, dx) / d0,
         "height_m": float(body[:, -1].max() + 0.5 * dx),
         "kinetic_energy_J": float(0.5 * np.sum(m * np.einsum("ij,ij->i", v, v))),

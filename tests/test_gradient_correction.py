@@ -73,7 +73,8 @@ def test_smallest_eigenvalue_matches_numpy(dim):
         if dim == 2:
             sym[2, :] = sym[:, 2] = 0.0
         expected = np.linalg.eigvalsh(sym[:dim, :dim]).min()
-        assert smallest_eigenvalue(sym.copy(), dim) == pytest.approx(expected, rel=1e-9, abs=1e-12)
+        upper = sym[0, 0], sym[0, 1], sym[0, 2], sym[1, 1], sym[1, 2], sym[2, 2]
+        assert smallest_eigenvalue(*upper, dim) == pytest.approx(expected, rel=1e-9, abs=1e-12)
 
 
 @pytest.mark.parametrize("dim", [2, 3])

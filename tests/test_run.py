@@ -34,6 +34,7 @@ def test_run_directory_contents(small_2d_case, tmp_path):
     assert frame["beta"].iloc[0] == 0.0
     assert (frame["beta"][frame["t_s"] < 0] < 2.0 * np.sqrt(1.0 / 12)).all()
     assert (frame["beta_extent"] >= frame["beta"] - 1e-12).all()
+    assert (frame["beta_body"] <= frame["beta"] + 1e-12).all()
     # the start (-0.134 ms), then every multiple of 0.1 ms from -0.1 to 0.4 ms; samples every 0.02 ms likewise
     assert len(list(tmp_path.glob("fluid_*.vtu"))) == 7
     assert (frame["t_s"] < 0).sum() == 7

@@ -29,7 +29,6 @@ liquid-gas form (rates.interphase_pressure_term) is left as it is.
 """
 import math
 
-import numpy as np
 from numba import njit, prange
 
 from .kernels import kernel_dwdq
@@ -40,59 +39,48 @@ FULL_SUPPORT_HIGH = 0.85   # ... above which L_a = M_a^-1 (full support)
 
 
 @njit(cache=True, inline="always")
-def _add_moment(prm, vol, d0, d1, d2, mom):
-    """Add -V_b x_ab (x) grad_a W_ab of one neighbour to the symmetric moment ``mom`` (3 x 3)."""
+def _moment_share(prm, vol, d0, d1, d2):
+    """-V_b (dW/dr)/r of one neighbour at x_ab = (d0, d1, d2): times x_ab (x) x_ab its share of M_a."""
     h = prm.h
     r = math.sqrt(d0 * d0 + d1 * d1 + d2 * d2)
-    fab = kernel_dwdq(prm.kernel, r / h, prm.kernel_norm) / (h * r)
-    c = -vol * fab
-    mom[0, 0] += c * d0 * d0
-    mom[0, 1] += c * d0 * d1
-    mom[0, 2] += c * d0 * d2
-    mom[1, 1] += c * d1 * d1
-    mom[1, 2] += c * d1 * d2
-    mom[2, 2] += c * d2 * d2
+    return -vol * (kernel_dwdq(prm.kernel, r / h, prm.kernel_norm) / (h * r))
 
 
 @njit(cache=True)
-def smallest_eigenvalue(mom, dim):
-    """Smallest eigenvalue of the symmetric ``mom`` (upper triangle read; its leading dim x dim block):
-    closed form in 2-D, the trigonometric form of Smith 1961 (Commun. ACM 4:168) in 3-D."""
+def smallest_eigenvalue(m00, m01, m02, m11, m12, m22, dim):
+    """Smallest eigenvalue of the symmetric matrix of upper triangle (m00 .. m22) (its leading dim x dim
+    block): closed form in 2-D, the trigonometric form of Smith 1961 (Commun. ACM 4:168) in 3-D."""
     if dim == 2:
-        mean = 0.5 * (mom[0, 0] + mom[1, 1])
-        half = 0.5 * (mom[0, 0] - mom[1, 1])
-        return mean - math.sqrt(half * half + mom[0, 1] * mom[0, 1])
-    off = mom[0, 1] ** 2 + mom[0, 2] ** 2 + mom[1, 2] ** 2
-    q = (mom[0, 0] + mom[1, 1] + mom[2, 2]) / 3.0
+        mean = 0.5 * (m00 + m11)
+        half = 0.5 * (m00 - m11)
+        return mean - math.sqrt(half * half + m01 * m01)
+    off = m01 ** 2 + m02 ** 2 + m12 ** 2
+    q = (m00 + m11 + m22) / 3.0
     if off == 0.0:
-        return min(mom[0, 0], min(mom[1, 1], mom[2, 2]))
-    b00, b11, b22 = mom[0, 0] - q, mom[1, 1] - q, mom[2, 2] - q
+        return min(m00, min(m11, m22))
+    b00, b11, b22 = m00 - q, m11 - q, m22 - q
     p = math.sqrt((b00 * b00 + b11 * b11 + b22 * b22 + 2.0 * off) / 6.0)
-    det = (b00 * (b11 * b22 - mom[1, 2] ** 2) - mom[0, 1] * (mom[0, 1] * b22 - mom[1, 2] * mom[0, 2])
-           + mom[0, 2] * (mom[0, 1] * mom[1, 2] - b11 * mom[0, 2]))
+    det = b00 * (b11 * b22 - m12 ** 2) - m01 * (m01 * b22 - m12 * m02) + m02 * (m01 * m12 - b11 * m02)
     half_det = max(-1.0, min(1.0, det / (2.0 * p ** 3)))
     return q + 2.0 * p * math.cos(math.acos(half_det) / 3.0 + 2.0 * math.pi / 3.0)
 
 
-@njit(cache=True)
-def _blend_inverse(mom, dim, c, out):
-    """out = (1 - w) c I + w mom^-1, w rising from 0 to 1 as the smallest eigenvalue of c mom goes from
-    FULL_SUPPORT_LOW to FULL_SUPPORT_HIGH (mom symmetric, upper triangle filled)."""
-    mom[1, 0], mom[2, 0], mom[2, 1] = mom[0, 1], mom[0, 2], mom[1, 2]
+@njit(cache=True, inline="always")
+def _blend_inverse(m00, m01, m02, m11, m12, m22, dim, c, out):
+    """out = (1 - w) c I + w M^-1 for the symmetric M of upper triangle (m00 .. m22), w rising from 0 to
+    1 as the smallest eigenvalue of c M goes from FULL_SUPPORT_LOW to FULL_SUPPORT_HIGH."""
     if dim == 2:
-        mom[2, 2] = 1.0 / c          # the unused axis reads as fully supported
+        m22 = 1.0 / c                # the unused axis reads as fully supported
     for i in range(3):
         for j in range(3):
             out[i, j] = c if i == j else 0.0
-    lam = c * smallest_eigenvalue(mom, dim)
+    lam = c * smallest_eigenvalue(m00, m01, m02, m11, m12, m22, dim)
     w = min(1.0, (lam - FULL_SUPPORT_LOW) / (FULL_SUPPORT_HIGH - FULL_SUPPORT_LOW))
     if w <= 0.0:
         return
-    a, b, d = mom[0, 0], mom[0, 1], mom[0, 2]
-    e, f, g = mom[1, 1], mom[1, 2], mom[2, 2]
-    c00, c01, c02 = e * g - f * f, d * f - b * g, b * f - d * e
-    c11, c12, c22 = a * g - d * d, b * d - a * f, a * e - b * b
-    det = a * c00 + b * c01 + d * c02
+    c00, c01, c02 = m11 * m22 - m12 * m12, m02 * m12 - m01 * m22, m01 * m12 - m02 * m11
+    c11, c12, c22 = m00 * m22 - m02 * m02, m01 * m02 - m00 * m12, m00 * m11 - m01 * m01
+    det = m00 * c00 + m01 * c01 + m02 * c02
     inv = ((c00, c01, c02), (c01, c11, c12), (c02, c12, c22))
     for i in range(3):
         for j in range(3):
@@ -107,18 +95,27 @@ def correction_matrices(x, m, rho, xw, mw, rhow, ff_start, ff, fw_start, fw, box
     dim = prm.dim
     reach2 = (2.0 * prm.h) ** 2
     for a in prange(n):
-        mom = np.zeros((3, 3))
-        xa = np.zeros(3)
-        for d in range(dim):
-            xa[d] = x[a, d]
+        m00 = m01 = m02 = m11 = m12 = m22 = 0.0
         for k in range(ff_start[a], ff_start[a + 1]):
             b = ff[k]
-            d0, d1, d2 = separation(xa, x, b, box, dim)
+            d0, d1, d2 = separation(x[a], x, b, box, dim)
             if 0.0 < d0 * d0 + d1 * d1 + d2 * d2 < reach2:
-                _add_moment(prm, m[b] / rho[b], d0, d1, d2, mom)
+                f = _moment_share(prm, m[b] / rho[b], d0, d1, d2)
+                m00 += f * d0 * d0
+                m01 += f * d0 * d1
+                m02 += f * d0 * d2
+                m11 += f * d1 * d1
+                m12 += f * d1 * d2
+                m22 += f * d2 * d2
         for k in range(fw_start[a], fw_start[a + 1]):
             b = fw[k]
-            d0, d1, d2 = separation(xa, xw, b, box, dim)
+            d0, d1, d2 = separation(x[a], xw, b, box, dim)
             if 0.0 < d0 * d0 + d1 * d1 + d2 * d2 < reach2:
-                _add_moment(prm, mw[b] / rhow[b], d0, d1, d2, mom)
-        _blend_inverse(mom, dim, prm.grad_lattice, out[a])
+                f = _moment_share(prm, mw[b] / rhow[b], d0, d1, d2)
+                m00 += f * d0 * d0
+                m01 += f * d0 * d1
+                m02 += f * d0 * d2
+                m11 += f * d1 * d1
+                m12 += f * d1 * d2
+                m22 += f * d2 * d2
+        _blend_inverse(m00, m01, m02, m11, m12, m22, dim, prm.grad_lattice, out[a])

@@ -5,7 +5,8 @@ Reference: validation-data/basilisk/{heptane,water}.csv, column beta_contact (2 
 where the interface meets the wall / D0), t = 0 at nominal contact. dropwall's beta is its contact
 diameter over D0 (diagnostics.py). Criteria (issue 3): beta_max within 5 % of the reference's, and
 over the spreading phase (t <= t(beta_max) of the reference) an RMS difference of beta of at most
-5 % of the reference beta_max. The recoil is reported as beta at the end against the reference.
+5 % of the reference beta_max. The recoil is reported as beta at the end against the reference, and
+beta_body (the main body's wetted diameter, fragments on the wall left out; diagnostics.py) beside it.
 Differences known before running: dropwall has no air (Basilisk does), and both codes let the
 contact line move by a numerical slip of about one cell or particle spacing.
 """
@@ -60,6 +61,8 @@ def run(quick=False):
                         "beta_max_rel_diff": (beta_max - beta_max_ref) / beta_max_ref,
                         "t_beta_max_s": summary["t_beta_max_s"], "t_beta_max_ref_s": t_peak_ref,
                         "rms_spreading_rel": rms, "beta_end": float(frame["beta"].iloc[-1]),
+                        "beta_body_max": float(frame["beta_body"].max()),
+                        "beta_body_end": float(frame["beta_body"].iloc[-1]),
                         "beta_end_ref": float(np.interp(t_end_ms, ref["t_ms"], ref["beta_contact"])),
                         "t_end_s": t_end_ms * 1e-3, "We": summary["We"], "Re": summary["Re"],
                         "particles": summary["particles"], "particles_per_diameter": ppd,
@@ -73,6 +76,7 @@ def run(quick=False):
                 ref, frame = refs[r["name"]], frames[r["name"]]
                 ax.plot(ref["t_ms"], ref["beta_contact"], "k-", label="Basilisk VOF, 256/D0")
                 ax.plot(frame["t_s"] * 1e3, frame["beta"], label=f"dropwall 3-D, {r['particles_per_diameter']}/D0")
+                ax.plot(frame["t_s"] * 1e3, frame["beta_body"], "--", lw=0.8, label="dropwall, main body only")
                 ax.axvline(r["t_beta_max_ref_s"] * 1e3, color="k", lw=0.5, ls=":")
                 ax.set_xlim(0, r["t_end_s"] * 1e3)
                 ax.set_title(f"{r['name']}: beta_max {r['beta_max']:.2f} vs {r['beta_max_ref']:.2f}, "
