@@ -76,6 +76,8 @@ SCHEMA = {
         "artificial_viscosity": Field("float", 0.02, low=0.0, high=1.0, help="Monaghan alpha"),
         "density_diffusion": Field("float", 0.1, low=0.0, high=1.0, help="delta-SPH delta"),
         "shifting": Field("float", 4.0, low=0.0, high=20.0, help="particle-shifting coefficient C (0 = off)"),
+        "pressure_correction": Field("bool", False, help="kernel-gradient-corrected pressure force and continuity "
+                                                         "where the support is full (runs without gas; README)"),
         "time_integration": Field("choice", "predictor-corrector", choices=lambda: list(SCHEMES),
                                   help="predictor-corrector (two evaluations per step) or leapfrog (one)"),
         "cfl": Field("float", 0.25, low=0.01, high=0.5, low_open=True, help="acoustic CFL number"),
@@ -286,6 +288,9 @@ GAS_CLEARANCE = 3   # particle spacings of gas the lid must leave above the top 
 
 def _check_consistency(values):
     drop, ambient, num = values["drop"], values["ambient"], values["numerics"]
+    if values["physics"]["ambient_gas"] and num["pressure_correction"]:
+        raise CaseError("numerics.pressure_correction = true: the corrected pressure force exists for runs "
+                        "without gas particles only; allowed with physics.ambient_gas = true: false")
     if values["physics"]["ambient_gas"]:
         lowest = 1.0 + (1 + GAS_CLEARANCE) / num["particles_per_diameter"]
         if num["gas_height"] < lowest:

@@ -166,7 +166,7 @@ def impact_scene(case):
                       mu=liquid.mu if phys.viscosity else 0.0, alpha=num.artificial_viscosity,
                       delta=num.density_diffusion, gravity=gravity, shift=num.shifting, sigma=sigma,
                       contact_angle=wall.contact_angle if phys.surface_tension else None,
-                      rho0_gas=None if gas is None else gas.rho)
+                      rho0_gas=None if gas is None else gas.rho, pressure_correction=num.pressure_correction)
     state = ParticleState(x=x, v=v, rho=rho, m=mass, ids=np.arange(x.shape[0]), wall_x=wall_x,
                           wall_v=np.zeros_like(wall_x), wall_volume=dx ** dim, T=T, phase=phase)
     contact_time = gap / (u0 * math.cos(alpha))

@@ -82,7 +82,7 @@ def test_corrected_pressure_force_conserves_momentum(dim):
     rng = np.random.default_rng(11)
     x = lattice_in_ball(12 * DX, DX, dim, centre=[0.0] * dim) + rng.uniform(-0.15, 0.15, (1, dim)) * DX
     x += rng.uniform(-0.15, 0.15, x.shape) * DX
-    prm = make_params(dim, "wendland_c2", DX, 1.3, RHO0, 20.0)
+    prm = make_params(dim, "wendland_c2", DX, 1.3, RHO0, 20.0, pressure_correction=True)
     state = _state(x)
     state.rho[:] = RHO0 * (1.0 + 0.01 * rng.uniform(size=len(x)))      # a random pressure field
     integ = Integrator(state, prm)

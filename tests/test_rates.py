@@ -82,8 +82,9 @@ def test_uniform_pressure_exerts_no_force_in_the_interior():
     assert np.abs(drho).max() == 0.0
 
 
+@pytest.mark.parametrize("corrected", [False, True])
 @pytest.mark.parametrize("dim", [2, 3])
-def test_pressure_gradient_is_exact_for_a_hydrostatic_field_on_the_lattice(dim):
+def test_pressure_gradient_is_exact_for_a_hydrostatic_field_on_the_lattice(dim, corrected):
     """p = p0 - rho g z at uniform density: interior particles must feel exactly +g (it balances gravity)."""
     dx, rho0, g = 1.0e-3, 1000.0, 9.81
     x = box_lattice(np.zeros(dim), np.full(dim, 12 * dx), dx)
@@ -91,7 +92,7 @@ def test_pressure_gradient_is_exact_for_a_hydrostatic_field_on_the_lattice(dim):
     rho = np.full(n, rho0)
     state = ParticleState(x=x, v=np.zeros_like(x), rho=rho, m=rho * dx ** dim, ids=np.arange(n),
                           wall_x=np.zeros((0, dim)), wall_v=np.zeros((0, dim)), wall_volume=dx ** dim)
-    prm = make_params(dim, "wendland_c2", dx, 1.3, rho0, 20.0)
+    prm = make_params(dim, "wendland_c2", dx, 1.3, rho0, 20.0, pressure_correction=corrected)
     lists = Integrator(state, prm)._current_neighbours(state)   # sorts the particles
     (ffs, ff), (fws, fw) = lists.ff, lists.fw
     p = 1.0e3 - rho0 * g * state.x[:, -1]
@@ -104,7 +105,8 @@ def test_pressure_gradient_is_exact_for_a_hydrostatic_field_on_the_lattice(dim):
                 np.zeros(0), np.zeros(0), np.zeros(0), empty, np.zeros(0), np.zeros((0, 3)), ffs, ff, fws, fw,
                 np.zeros(3), prm, acc, drho, np.zeros((n, 3)), np.zeros(n), np.zeros((n, 3)), correction)
     # exact where a particle and all its neighbours have full support, i.e. the same L = c I of the
-    # corrected pressure force (gradient_correction.py): more than 2.6 + 1.9 dx inside the block
+    # corrected pressure force (gradient_correction.py): more than 2.6 + 1.9 dx inside the block (the
+    # uncorrected form is exact from 2.6 dx in; the same region is checked for both)
     centre = np.all(np.abs(state.x - 6 * dx) < 2 * dx, axis=1)
     assert acc[centre, -1] == pytest.approx(np.full(centre.sum(), g), rel=1e-9)
 

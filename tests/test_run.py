@@ -118,6 +118,21 @@ def test_impact_in_ambient_gas_stays_weakly_compressible_and_resumes(small_2d_ca
     assert resumed["beta_max"] == reference["beta_max"] and resumed["gas_particles"] == reference["gas_particles"]
 
 
+def test_impact_with_the_corrected_pressure_force_stays_weakly_compressible(small_2d_case, tmp_path):
+    """numerics.pressure_correction (sph/gradient_correction.py) through contact: the same compression
+    bound as with gas above, mass kept, and the early spreading within 5 % of the uncorrected run
+    (the inertial phase is pressure-driven; the correction changes the pressure force by the moment's
+    anisotropy, a few per cent)."""
+    plain = run_case(small_2d_case, tmp_path / "plain", progress=False)
+    case = copy.deepcopy(small_2d_case)
+    case.numerics.pressure_correction = True
+    corrected = run_case(case, tmp_path / "corrected", progress=False)
+    assert corrected["status"] == "completed" and corrected["max_density_deviation"] < 0.15
+    frame = pd.read_csv(tmp_path / "corrected" / "timeseries.csv")
+    assert frame["liquid_mass_kg"].nunique() == 1
+    assert corrected["beta_max"] == pytest.approx(plain["beta_max"], rel=0.05)
+
+
 def test_liquid_at_the_periodic_edge_of_the_gas_box_stops_the_run(small_2d_case, tmp_path):
     """With gas particles the sides are periodic: liquid spreading to the edge would meet its image, so
     the run stops with a diagnosis that names the key to raise."""

@@ -65,3 +65,12 @@ def test_gas_lid_too_low_is_named():
     from dropwall.case import CaseError
     with pytest.raises(CaseError, match=r"numerics.gas_height = 1.1 D0: .* must be >= 1.4 D0"):
         scene_for("physics.ambient_gas=true", "numerics.gas_height=1.1")
+
+
+def test_pressure_correction_reaches_the_parameters_and_is_refused_with_gas():
+    from dropwall.case import CaseError
+    assert not scene_for().prm.pressure_correction
+    assert scene_for("numerics.pressure_correction=true").prm.pressure_correction
+    with pytest.raises(CaseError, match=r"numerics.pressure_correction = true: .* allowed with "
+                                        r"physics.ambient_gas = true: false"):
+        scene_for("physics.ambient_gas=true", "numerics.pressure_correction=true")

@@ -83,8 +83,10 @@ def test_laplace_in_gas_quick():
 
 
 def test_oscillation_2d_quick_period():
-    # the ladder of the full validation: +5.4 % at R/dx = 10 (the surface layer's O(dx/R) share), +0.5 %
-    # at 20, -2.3 % and -2.2 % at 30 and 40; at 10 this bound guards against a broken restoring force
+    # the ladder of the full validation: +0.1 / -5.4 / -7.4 / -7.9 % at R/dx = 10 / 20 / 30 / 40, the
+    # spurious spring of README "A spurious capillary spring" growing with resolution (with
+    # numerics.pressure_correction +5.1 / +0.8 / -2.4 / -2.8 %); at 10 this bound only guards against a
+    # broken restoring force
     result = REGISTRY["oscillation-2d"].run(quick=True)
     assert result["error"] <= 0.10
 

@@ -24,8 +24,15 @@ At a free surface M_a is deficient along the normal (about 0.5 on the outer laye
 inverse would double the pressure's push on the surface layer, whose balance against surface tension
 sets the Laplace pressure; a fragment of a few particles has a singular M_a. So L_a blends from the
 lattice constant c I (c = prm.grad_lattice, the uncorrected form) to M_a^-1 as the smallest eigenvalue
-of c M_a rises from ``FULL_SUPPORT_LOW`` to ``FULL_SUPPORT_HIGH``. Single-phase runs only: the
-liquid-gas form (rates.interphase_pressure_term) is left as it is.
+of c M_a rises from ``FULL_SUPPORT_LOW`` to ``FULL_SUPPORT_HIGH``. Continuity takes the same L_a
+(rates._neighbour_share), so that the pressure's power still balances p dV/dt pair by pair. Single-phase
+runs only: the liquid-gas form (rates.interphase_pressure_term) is left as it is.
+
+Off by default (numerics.pressure_correction): it takes the 2-D mode-2 period from 5-8 % fast to
+within 2.3 % (validation/results/oscillation-2d.json), but a 2-D drop resting at 120 deg on a wall,
+whose symmetry breaks from round-off in either form, then rocks at ~1e-2 m/s instead of ~1e-3 m/s,
+and its base radius misses the cap's by 6-15 % (3.8 % without); the default impact's late creep grows
+(beta 4.70 against 4.35 at 8 ms, Basilisk 3.96). Until that is understood it is an option.
 """
 import math
 

@@ -101,7 +101,7 @@ def viscous_lattice_factor(kernel, dim, smoothing_ratio):
 
 def make_params(dim, kernel, dx, smoothing_ratio, rho0, c0, eos="tait", gamma=7.0, p_back=0.0, mu=0.0,
                 alpha=0.0, beta=0.0, delta=0.0, gravity=(0.0, 0.0, 0.0), shift=0.0, sigma=0.0, contact_angle=None,
-                rho0_gas=None, pressure_correction=True):
+                rho0_gas=None, pressure_correction=False):
     """An :class:`SPHParams` from names and physical values; ``gravity`` has one component per axis,
     ``contact_angle`` (degrees, through the liquid) switches wetting on when surface tension is on;
     ``rho0_gas`` (kg/m^3) switches the liquid-gas forms on, the gas's sound speed from phases.py;

@@ -107,6 +107,7 @@ def _pair(prm, fluid_pair, same_phase, a_liquid, a_m, a_rho, a_p, a_p_rho2, a_hy
     """All terms of one pair: (scalar along x_ab, scalar along v_ab, d rho_a/dt contribution, and
     fab = (dW/dr)/r for the colour gradient).
     ``a_hydro`` = rho_a / c_a^2 (s^2/m^2 kg/m^3) turns g . x_ab into the hydrostatic density difference;
+    ``xab_dot_vcont`` is x_ab . v_ab for continuity, (L_a x_ab) . v_ab with prm.pressure_correction;
     ``a_c0``, ``b_c0`` are the sound speeds of the two particles' phases (m/s), ``*_p_rho2`` = p / rho^2."""
     h = prm.h
     inv_h = 1.0 / h
@@ -123,7 +124,8 @@ def _pair(prm, fluid_pair, same_phase, a_liquid, a_m, a_rho, a_p, a_p_rho2, a_hy
             else 0.0
         along_x = interphase_pressure_term(a_m, a_m / a_rho, b_m / b_rho, a_p, b_p, a_rho, b_rho, grad)
     else:
-        drho = continuity_term(b_m, xab_dot_vcont, grad)
+        # with the correction, xab_dot_vcont already holds (L_a x_ab) . v_ab
+        drho = continuity_term(b_m, xab_dot_vcont, fab if prm.pressure_correction else grad)
         # with the corrected gradient fluid_rates adds the pressure force itself
         along_x = 0.0 if prm.pressure_correction else pressure_term(b_m, a_p_rho2, b_p_rho2, grad)
     if prm.delta > 0.0 and fluid_pair and same_phase:
@@ -140,7 +142,7 @@ def _pair(prm, fluid_pair, same_phase, a_liquid, a_m, a_rho, a_p, a_p_rho2, a_hy
 
 @njit(cache=True, inline="always")
 def _neighbour_share(prm, fluid_pair, a_phase, xa0, xa1, xa2, va0, va1, va2, a_m, a_rho, a_p, a_p_rho2, a_hydro, a_mu,
-                     a_c0, xs, vs_visc, vs_cont, ms, rhos, ps, p_rho2s, mus, phase, b, box, g, reach2):
+                     a_c0, a_corr, xs, vs_visc, vs_cont, ms, rhos, ps, p_rho2s, mus, phase, b, box, g, reach2):
     """Acceleration (three components) and d rho/dt that neighbour ``b`` of the source arrays gives particle
     a at (xa0, xa1, xa2) with velocity (va0, va1, va2), then (dW/dr)/r, x_ab and r^2; zeros and r^2 = inf
     beyond the kernel support. ``vs_visc`` is the velocity the viscous terms see, ``vs_cont`` the one
@@ -148,7 +150,9 @@ def _neighbour_share(prm, fluid_pair, a_phase, xa0, xa1, xa2, va0, va1, va2, a_m
     wall pairs); ``mus`` the source viscosities (the wall takes mu_a); ``phase`` the fluid phases. With gas
     particles a wall particle takes particle a's density (its mass rho_a V_w), so that the volume-weighted
     pressure term meets the wall as a particle of a's own phase (Adami et al. 2012 derive the wall density
-    from the one fluid's EOS; with two phases that density would be the liquid's for both)."""
+    from the one fluid's EOS; with two phases that density would be the liquid's for both). With
+    prm.pressure_correction, continuity takes the corrected gradient L_a grad_a W_ab, ``a_corr`` = L_a.
+    """
     d0 = minimum_image(xa0 - xs[b, 0], box[0])
     d1 = minimum_image(xa1 - xs[b, 1], box[1])
     d2 = minimum_image(xa2 - xs[b, 2], box[2]) if prm.dim == 3 else 0.0
@@ -174,6 +178,15 @@ def _neighbour_share(prm, fluid_pair, a_phase, xa0, xa1, xa2, va0, va1, va2, a_m
         b_mu = a_mu
         if prm.multiphase:
             b_m, b_rho = a_rho * b_m / b_rho, a_rho
+    if prm.pressure_correction:
+        # the counterpart of the corrected pressure force (gradient_correction.py): with both corrected
+        # by L_a the pressure's power balances p dV/dt particle by particle, as in the uncorrected pair
+        w0 = va0 - vs_cont[b, 0]
+        w1 = va1 - vs_cont[b, 1]
+        w2 = va2 - vs_cont[b, 2] if prm.dim == 3 else 0.0
+        xab_dot_vcont = ((a_corr[0, 0] * d0 + a_corr[0, 1] * d1 + a_corr[0, 2] * d2) * w0
+                         + (a_corr[1, 0] * d0 + a_corr[1, 1] * d1 + a_corr[1, 2] * d2) * w1
+                         + (a_corr[2, 0] * d0 + a_corr[2, 1] * d1 + a_corr[2, 2] * d2) * w2)
     ax, av, dr, fab = _pair(prm, fluid_pair, same_phase, a_phase == LIQUID, a_m, a_rho, a_p, a_p_rho2, a_hydro,
                             a_mu, a_c0, b_m, b_rho, ps[b], p_rho2s[b], b_mu, b_c0, r2, xab_dot_vab, xab_dot_vcont,
                             g_dot_x)
@@ -229,6 +242,7 @@ def fluid_rates(x, v, rho, p, m, mu, phase, xw, vw, vw_noslip, rhow, pw, mw, vw_
         a_hydro = rho[a] / sound_speed_squared(prm.eos, rho[a], rho0_a, c0_a, gamma_a) if prm.delta > 0.0 else 0.0
         a_colour = colour and a_phase == LIQUID
         corrected = prm.pressure_correction
+        a_corr = correction[a] if corrected else correction[0]
         q0 = 0.0            # sum of the p_a terms of the corrected pressure force, before L_a
         q1 = 0.0
         q2 = 0.0
@@ -236,8 +250,8 @@ def fluid_rates(x, v, rho, p, m, mu, phase, xw, vw, vw_noslip, rhow, pw, mw, vw_
             b = ff[k]
             s0, s1, s2, dr, fab, d0, d1, d2, _ = _neighbour_share(prm, True, a_phase, xa0, xa1, xa2, va0, va1, va2,
                                                                   m[a], rho[a], p[a], p_rho2[a], a_hydro, mu[a], c0_a,
-                                                                  x, v, v, m, rho, p, p_rho2, mu, phase, b, box, g,
-                                                                  reach2)
+                                                                  a_corr, x, v, v, m, rho, p, p_rho2, mu, phase, b, box,
+                                                                  g, reach2)
             f0 += s0
             f1 += s1
             f2 += s2
@@ -265,7 +279,7 @@ def fluid_rates(x, v, rho, p, m, mu, phase, xw, vw, vw_noslip, rhow, pw, mw, vw_
             b = fw[k]
             s0, s1, s2, dr, fab, d0, d1, d2, r2 = _neighbour_share(prm, False, a_phase, xa0, xa1, xa2, va0, va1, va2,
                                                                    m[a], rho[a], p[a], p_rho2[a], a_hydro, mu[a],
-                                                                   c0_a, xw, wall_v_visc, vw, mw, rhow, wall_p,
+                                                                   c0_a, a_corr, xw, wall_v_visc, vw, mw, rhow, wall_p,
                                                                    pw_rho2, mu, phase, b, box, g, reach2)
             f0 += s0
             f1 += s1

@@ -43,17 +43,19 @@ def volume_radius(dim, volume):
     return math.sqrt(volume / math.pi) if dim == 2 else (3.0 * volume / (4.0 * math.pi)) ** (1.0 / 3.0)
 
 
-def free_drop(dim, radius_over_dx, mu, velocity=None, sound_speed_factor=SOUND_SPEED_FACTOR):
+def free_drop(dim, radius_over_dx, mu, velocity=None, sound_speed_factor=SOUND_SPEED_FACTOR,
+              pressure_correction=False):
     """A lattice drop of radius RADIUS centred at the origin, its density set to the Laplace pressure.
 
-    ``velocity(x)`` gives the initial velocity field (default: at rest). Returns (state, prm).
+    ``velocity(x)`` gives the initial velocity field (default: at rest); ``pressure_correction`` switches
+    the corrected pressure force of sph/gradient_correction.py on. Returns (state, prm).
     """
     dx = RADIUS / radius_over_dx
     x = lattice_in_ball(2.0 * RADIUS, dx, dim, centre=[0.0] * dim)
     n = x.shape[0]
     volume = math.pi * RADIUS ** 2 if dim == 2 else 4.0 / 3.0 * math.pi * RADIUS ** 3
     prm = make_params(dim, DEFAULT_KERNEL, dx, SMOOTHING_RATIO, RHO, sound_speed_factor * capillary_speed(dim),
-                      mu=mu, delta=0.1, shift=4.0, sigma=SIGMA)
+                      mu=mu, delta=0.1, shift=4.0, sigma=SIGMA, pressure_correction=pressure_correction)
     rho = density(prm.eos, laplace_jump(dim), prm.rho0, prm.c0, prm.gamma, prm.p_back)
     v = np.zeros_like(x) if velocity is None else velocity(x)
     state = ParticleState(x=x, v=v, rho=np.full(n, rho), m=np.full(n, RHO * volume / n), ids=np.arange(n),

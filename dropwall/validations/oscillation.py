@@ -16,7 +16,8 @@ crossings after subtracting the record's mean, used before, are biased when the 
 number of half periods: the mean of 2.5 periods of a sine is 13 % of its amplitude, which moved
 alternate crossings by 2 % of a period; at R/dx = 20 the crossings gave 6.5 %, the fit 5.4 %.)
 Besides the validated resolution, the result holds a ladder of R/dx (``LADDER``) with the error and
-the wall time of each. Target (issue 3): error <= 5 %.
+the wall time of each, in 2-D also with numerics.pressure_correction on (sph/gradient_correction.py).
+Target (issue 3): error <= 5 %.
 """
 import math
 from types import SimpleNamespace
@@ -65,14 +66,15 @@ def period_from_fit(t, signal, period_guess):
     return 2.0 * math.pi / abs(omega), float(decay)
 
 
-def oscillate(dim, radius_over_dx):
+def oscillate(dim, radius_over_dx, pressure_correction=False):
     omega = rayleigh_omega(dim)
     a = AMPLITUDE * omega
     if dim == 2:
         field = lambda x: np.column_stack([a * x[:, 0], -a * x[:, 1]])
     else:
         field = lambda x: np.column_stack([-0.5 * a * x[:, 0], -0.5 * a * x[:, 1], a * x[:, 2]])
-    state, prm = free_drop(dim, radius_over_dx, VISCOSITY, velocity=field, sound_speed_factor=SOUND_SPEED_FACTOR)
+    state, prm = free_drop(dim, radius_over_dx, VISCOSITY, velocity=field, sound_speed_factor=SOUND_SPEED_FACTOR,
+                           pressure_correction=pressure_correction)
     period_ref = 2.0 * math.pi / omega
     t_end = PERIODS * period_ref
     t, moment = [], []
@@ -94,9 +96,12 @@ def run_dim(dim, quick=False):
     resolution = (QUICK_RESOLUTION if quick else RESOLUTION)[dim]
     res = oscillate(dim, resolution)
     if not quick:
-        ladder = [res if r == resolution else oscillate(dim, r) for r in LADDER[dim]]
-        res["ladder"] = [{k: rung[k] for k in ("radius_over_dx", "signed_error", "particles", "steps",
-                                               "wall_time_s")} for rung in ladder]
+        keys = ("radius_over_dx", "signed_error", "particles", "steps", "wall_time_s")
+        res["ladder"] = [{k: rung[k] for k in keys}
+                         for rung in (res if r == resolution else oscillate(dim, r) for r in LADDER[dim])]
+        if dim == 2:
+            res["ladder_pressure_correction"] = [{k: rung[k] for k in keys} for rung in
+                                                 (oscillate(dim, r, pressure_correction=True) for r in LADDER[dim])]
 
     def plot(path):
         with figure(path) as ax:
