@@ -94,35 +94,33 @@ def _blend_inverse(m00, m01, m02, m11, m12, m22, dim, c, out):
             out[i, j] = (1.0 - w) * out[i, j] + w * inv[i][j] / det
 
 
+@njit(cache=True, inline="always")
+def _add_moments(prm, xa, xs, ms, rhos, start, stop, nbr, box, m00, m01, m02, m11, m12, m22):
+    """Add the shares of neighbours nbr[start:stop] of the source arrays (xs, ms, rhos) to the upper
+    triangle (m00 .. m22) of M_a, particle a at ``xa``; returns the updated six."""
+    dim = prm.dim
+    reach2 = (2.0 * prm.h) ** 2
+    for k in range(start, stop):
+        b = nbr[k]
+        d0, d1, d2 = separation(xa, xs, b, box, dim)
+        if 0.0 < d0 * d0 + d1 * d1 + d2 * d2 < reach2:
+            f = _moment_share(prm, ms[b] / rhos[b], d0, d1, d2)
+            m00 += f * d0 * d0
+            m01 += f * d0 * d1
+            m02 += f * d0 * d2
+            m11 += f * d1 * d1
+            m12 += f * d1 * d2
+            m22 += f * d2 * d2
+    return m00, m01, m02, m11, m12, m22
+
+
 @njit(parallel=True, cache=True)
 def correction_matrices(x, m, rho, xw, mw, rhow, ff_start, ff, fw_start, fw, box, prm, out):
     """Fill ``out`` (N, 3, 3) with L_a of every fluid particle (module docstring); in 2-D only the
     leading 2 x 2 block is used."""
-    n = x.shape[0]
-    dim = prm.dim
-    reach2 = (2.0 * prm.h) ** 2
-    for a in prange(n):
-        m00 = m01 = m02 = m11 = m12 = m22 = 0.0
-        for k in range(ff_start[a], ff_start[a + 1]):
-            b = ff[k]
-            d0, d1, d2 = separation(x[a], x, b, box, dim)
-            if 0.0 < d0 * d0 + d1 * d1 + d2 * d2 < reach2:
-                f = _moment_share(prm, m[b] / rho[b], d0, d1, d2)
-                m00 += f * d0 * d0
-                m01 += f * d0 * d1
-                m02 += f * d0 * d2
-                m11 += f * d1 * d1
-                m12 += f * d1 * d2
-                m22 += f * d2 * d2
-        for k in range(fw_start[a], fw_start[a + 1]):
-            b = fw[k]
-            d0, d1, d2 = separation(x[a], xw, b, box, dim)
-            if 0.0 < d0 * d0 + d1 * d1 + d2 * d2 < reach2:
-                f = _moment_share(prm, mw[b] / rhow[b], d0, d1, d2)
-                m00 += f * d0 * d0
-                m01 += f * d0 * d1
-                m02 += f * d0 * d2
-                m11 += f * d1 * d1
-                m12 += f * d1 * d2
-                m22 += f * d2 * d2
-        _blend_inverse(m00, m01, m02, m11, m12, m22, dim, prm.grad_lattice, out[a])
+    for a in prange(x.shape[0]):
+        m00, m01, m02, m11, m12, m22 = _add_moments(prm, x[a], x, m, rho, ff_start[a], ff_start[a + 1], ff, box,
+                                                    0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
+        m00, m01, m02, m11, m12, m22 = _add_moments(prm, x[a], xw, mw, rhow, fw_start[a], fw_start[a + 1], fw, box,
+                                                    m00, m01, m02, m11, m12, m22)
+        _blend_inverse(m00, m01, m02, m11, m12, m22, prm.dim, prm.grad_lattice, out[a])
