@@ -80,7 +80,8 @@ def _lateral_diameter(points, dim, dx):
 
 
 def impact_diagnostics(x, v, m, dx, d0):
-    """One time-series row: beta, beta_body, beta_extent, height (m), kinetic energy (J), liquid mass (kg), droplets."""
+    """One time-series row: beta, beta_body, beta_extent, height (m), kinetic energy (J), liquid mass (kg),
+    droplets."""
     dim = x.shape[1]
     labels, main, counts = droplet_labels(x, dx)
     body = x[labels == main]

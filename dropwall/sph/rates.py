@@ -304,10 +304,9 @@ def fluid_rates(x, v, rho, p, m, mu, phase, xw, vw, vw_noslip, rhow, pw, mw, vw_
         if colour:
             normal[a, 0], normal[a, 1], normal[a, 2] = n0, n1, n2
         if corrected:
-            la = correction[a]
-            f0 += la[0, 0] * q0 + la[0, 1] * q1 + la[0, 2] * q2
-            f1 += la[1, 0] * q0 + la[1, 1] * q1 + la[1, 2] * q2
-            f2 += la[2, 0] * q0 + la[2, 1] * q1 + la[2, 2] * q2
+            f0 += a_corr[0, 0] * q0 + a_corr[0, 1] * q1 + a_corr[0, 2] * q2
+            f1 += a_corr[1, 0] * q0 + a_corr[1, 1] * q1 + a_corr[1, 2] * q2
+            f2 += a_corr[2, 0] * q0 + a_corr[2, 1] * q1 + a_corr[2, 2] * q2
         acc[a, 0] = f0 + g[0]
         acc[a, 1] = f1 + g[1]
         if dim == 3:
