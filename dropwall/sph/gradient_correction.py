@@ -29,11 +29,11 @@ of c M_a rises from ``FULL_SUPPORT_LOW`` to ``FULL_SUPPORT_HIGH``. Continuity ta
 runs only: the liquid-gas form (rates.interphase_pressure_term) is left as it is.
 
 Off by default (numerics.pressure_correction): it takes the 2-D mode-2 period from 5-8 % fast to
-within 2.3 % (validation/results/oscillation-2d.json), but a 2-D drop resting at 120 deg on a wall,
-whose symmetry breaks from round-off in either form, then rocks at ~1e-2 m/s instead of ~1e-3 m/s,
-and its base radius misses the cap's by 6-15 % (3.8 % without); with particle shifting off the drop
-keeps its symmetry, so shifting drives the rocking. The default impact's late creep also grows (beta
-4.70 against 4.35 at 8 ms, Basilisk 3.96). Until both are understood it is an option.
+within 2.8 % (validation/results/oscillation-2d.json) and the default impact to within 3 % of
+Basilisk (README), but a 2-D drop resting at 120 deg on a wall, whose symmetry breaks from round-off
+in either form, then rocks at ~1e-2 m/s instead of ~1e-3 m/s, and its base radius misses the cap's by
+8 % (3.8 % without); with particle shifting off the drop keeps its symmetry, so shifting drives the
+rocking. Until that is understood it is an option.
 """
 import math
 
