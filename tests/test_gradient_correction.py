@@ -10,6 +10,7 @@ from dropwall.geometry import box_lattice, lattice_in_ball
 from dropwall.sph.eos import density
 from dropwall.sph.gradient_correction import FULL_SUPPORT_LOW, correction_matrices, smallest_eigenvalue
 from dropwall.sph.integrator import Integrator
+from dropwall.sph.kernels import kernel_dwdq
 from dropwall.sph.params import make_params
 from dropwall.sph.state import ParticleState
 
@@ -35,7 +36,6 @@ def _matrices(state, prm):
                         prm, corr)
     d = state.x[:, None, :] - state.x[None, :, :]
     r = np.linalg.norm(d, axis=2)
-    from dropwall.sph.kernels import kernel_dwdq
     q = r / prm.h
     inside = (r > 0) & (q < 2.0)
     fab = np.zeros_like(r)

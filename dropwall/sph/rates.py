@@ -286,7 +286,7 @@ def fluid_rates(x, v, rho, p, m, mu, phase, xw, vw, vw_noslip, rhow, pw, mw, vw_
             f2 += s2
             drho_a += dr
             if corrected and fab != 0.0:
-                sa = -mw[b] * (p_rho2[a] + pw_rho2[b]) * fab
+                sa = pressure_term(mw[b], p_rho2[a], pw_rho2[b], fab)     # the wall's share, through L_a
                 q0 += sa * d0
                 q1 += sa * d1
                 q2 += sa * d2
