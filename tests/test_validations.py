@@ -137,3 +137,26 @@ def test_oscillation_period_fit_recovers_a_damped_sine_over_an_odd_number_of_hal
     fitted, decay = period_from_fit(t, signal, 1.1 * period)
     assert fitted == pytest.approx(period, rel=1e-6)
     assert decay * period == pytest.approx(0.03, rel=1e-4)
+
+
+def test_contact_half_width_reads_the_edge_of_a_liquid_block_on_a_wall():
+    # a lattice block of liquid |x| < 7 dx on the wall: by the kernel's symmetry about the block's edge
+    # the half-filled contour sits on the edge itself, up to the lattice's discreteness (the sampling step
+    # is dx/20); the outermost-particle reading would be the same here, but only the contour moves
+    # continuously when the edge particles move up or down
+    from dropwall.geometry import box_lattice, flat_wall, wall_layers_needed
+    from dropwall.sph.params import make_params
+    from dropwall.validations.sessile import contact_half_width
+    dx = 1e-4
+    prm = make_params(2, "hyperbolic", dx, 1.3, 1000.0, 10.0)
+    liquid = box_lattice([-7 * dx, 0.0], [7 * dx, 6 * dx], dx)
+    wall = flat_wall(12 * dx, dx, 2, wall_layers_needed(prm.h, dx))
+    vol = np.full(len(liquid), dx * dx)
+    assert contact_half_width(liquid, vol, wall, dx * dx, prm) == pytest.approx(7 * dx, abs=0.1 * dx)
+    # moving the outermost wall-layer particle on each side outward by a fifth of a spacing moves the
+    # contour outward, by less than that fifth (the particle carries only part of the edge's support)
+    edge = np.flatnonzero((np.abs(liquid[:, 0]) > 6 * dx) & (liquid[:, 1] < dx))
+    moved = liquid.copy()
+    moved[edge, 0] += np.sign(moved[edge, 0]) * 0.2 * dx
+    shifted = contact_half_width(moved, vol, wall, dx * dx, prm) - 7 * dx
+    assert 0.0 < shifted < 0.2 * dx

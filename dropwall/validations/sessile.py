@@ -8,8 +8,12 @@ line moves by the slip of about one particle spacing that the discretisation all
 Measured over the last ``MEASURE_FRACTION`` of the run:
 * the contact angle of the circle fitted (least squares) to the surface-layer particles more than
   2 dx above the wall, its radius taken half a spacing outside their centres, the liquid's edge;
-* the base radius, half the contact width: the outermost particle within one spacing of the wall,
-  plus half a spacing.
+* the base radius, half the contact width, where the contact width is read between the two points of
+  the first particle layer's height (dx/2 above the wall surface) at which the liquid fills half of the
+  kernel support left free by the wall: sum_liquid V_b W / (1 - sum_wall V_w W) = 1/2, the SPH colour
+  function's mid contour (Morris 2000) measured above a wall. Unlike the outermost wall-adjacent
+  particle (at R/dx = 20 the base spans 14 spacings, so one particle more or less on the wall moves
+  that reading by 7 %, more than the target), the contour moves continuously with the particles.
 The references are the set angle and the base radius of the circular segment of the drop's area at
 that angle. Targets (issue 3): angle within 5 deg, base radius within 5 %.
 """
@@ -18,7 +22,10 @@ from types import SimpleNamespace
 
 import numpy as np
 
+from numba import njit
+
 from ..sph.integrator import Integrator
+from ..sph.kernels import SUPPORT_RADIUS, kernel_value
 from ..sph.surface_tension import SURFACE_NORMAL_MIN
 from .common import advance, figure, finish
 from .drops import cap_base_radius, sessile_drop, viscous_time
@@ -38,6 +45,30 @@ def surface_layer(integ, state):
     lists = integ._current_neighbours(state)
     integ._rates(state, state.x, state.v, state.rho, lists)      # fills the colour gradient integ.normal
     return np.linalg.norm(integ.normal, axis=1) * integ.prm.h >= SURFACE_NORMAL_MIN
+
+
+@njit(cache=True)
+def _kernel_sums(points, xs, vols, prm):
+    """sum_b vols[b] W(points[i] - xs[b]) for every row of ``points`` (-)."""
+    out = np.zeros(points.shape[0])
+    reach = SUPPORT_RADIUS * prm.h
+    for i in range(points.shape[0]):
+        for b in range(xs.shape[0]):
+            r = math.sqrt(np.sum((points[i] - xs[b]) ** 2))
+            if r < reach:
+                out[i] += vols[b] * kernel_value(prm.kernel, r / prm.h, prm.kernel_norm)
+    return out
+
+
+def contact_half_width(x, vol, wall_x, wall_vol, prm):
+    """Half the contact width (m) of a 2-D drop on the wall z = 0: between the outermost points at
+    height dx/2 where the liquid fills half the kernel support the wall leaves free (module docstring)."""
+    step = prm.dx / 20.0
+    xs = np.arange(x[:, 0].min() - 2.0 * prm.h, x[:, 0].max() + 2.0 * prm.h, step)
+    points = np.column_stack([xs, np.full(xs.size, 0.5 * prm.dx)])
+    free = 1.0 - _kernel_sums(points, wall_x, np.full(wall_x.shape[0], wall_vol), prm)
+    filled = np.flatnonzero(_kernel_sums(points, x, vol, prm) >= 0.5 * free)
+    return 0.5 * (xs[filled[-1]] - xs[filled[0]] + step)
 
 
 def cap_geometry(x, surface, dx):
@@ -64,20 +95,23 @@ def relax(angle, radius_over_dx):
 
     def sample(s):
         probe.invalidate_neighbours()
-        th, base = cap_geometry(s.x, surface_layer(probe, s), prm.dx)
-        samples.append((s.t, th, base))
+        th, outermost = cap_geometry(s.x, surface_layer(probe, s), prm.dx)
+        base = contact_half_width(s.x, s.m / s.rho, s.wall_x, s.wall_volume, prm)
+        samples.append((s.t, th, base, outermost))
 
     _, wall = advance(state, prm, t_end, every=t_end / 60, callback=sample, wall_unit_normal=normal)
-    t, th, base = (np.array(c) for c in zip(*samples))
+    t, th, base, outermost = (np.array(c) for c in zip(*samples))
     late = t >= (1.0 - MEASURE_FRACTION) * t_end
     area = float(np.sum(state.m / state.rho))
     base_ref = cap_base_radius(DIM, area, angle)
     return {"contact_angle_set_deg": angle, "contact_angle_deg": float(th[late].mean()),
             "base_radius_m": float(base[late].mean()), "base_radius_ref_m": base_ref,
+            "base_radius_outermost_m": float(outermost[late].mean()),
             "angle_error_deg": abs(float(th[late].mean()) - angle),
             "base_error": abs(float(base[late].mean()) - base_ref) / base_ref,
             "radius_over_dx": radius_over_dx, "particles": state.n_fluid, "steps": state.step, "wall_time_s": wall,
-            "history": {"t_s": t.tolist(), "angle_deg": th.tolist(), "base_m": base.tolist()},
+            "history": {"t_s": t.tolist(), "angle_deg": th.tolist(), "base_m": base.tolist(),
+                        "base_outermost_m": outermost.tolist()},
             "final_x": state.x.tolist()}
 
 
