@@ -124,3 +124,18 @@ def test_uniform_pressure_does_no_work_on_a_strained_arrangement():
     assert abs(plain) > 0.05
     assert abs(corrected) < 0.2 * abs(plain)
     assert abs(corrected) < 0.02
+
+
+def test_corrected_gradient_keeps_the_elliptical_drop_inside_its_exact_ellipse():
+    # Monaghan's drop (validations/elliptical_drop.py) at nx = 40: the exact flow is affine, so no particle
+    # may leave the exact ellipse. With the lattice constant alone the drop's waist bulges: 330 of 5,025
+    # particles end outside and the minor semi-axis is 12.6 % wide (b, the benchmark's one number, is
+    # 0.7 % short); the corrected gradient leaves 6 outside (0.1 %) and a 6.5 % wide
+    from dropwall.validations.elliptical_drop import END_TIME, exact_axes, outside_ellipse, simulate
+    a_exact, b_exact = exact_axes(END_TIME)
+    outside = {}
+    for corrected in (False, True):
+        *_, n, _, _, state = simulate(40, pressure_correction=corrected)
+        outside[corrected] = outside_ellipse(state.x, a_exact, b_exact) / n
+    assert outside[False] > 0.03
+    assert outside[True] < 0.01
