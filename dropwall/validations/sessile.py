@@ -16,6 +16,13 @@ Measured over the last ``MEASURE_FRACTION`` of the run:
   that reading by 7 %, more than the target), the contour moves continuously with the particles.
 The references are the set angle and the base radius of the circular segment of the drop's area at
 that angle. Targets (issue 3): angle within 5 deg, base radius within 5 %.
+
+One run is one sample of a chaotic process: the drop's left-right symmetry breaks from round-off and
+its contact line moves in stick-slip steps of about a spacing, so at 120 deg a change of the viscosity
+by 1 %, which cannot move the equilibrium, moved one run's base radius error from 3.8 % to 6-7 %. The
+full-resolution result is therefore the mean over ``ENSEMBLE`` runs, the first from the lattice, the
+others from positions jittered by ``JITTER_OVER_DX`` dx (seeded normal deviates), with the spread
+reported; the reduced-resolution run is the first alone.
 """
 import math
 from types import SimpleNamespace
@@ -38,6 +45,8 @@ MEASURE_FRACTION = 0.1
 DIM = 2
 RESOLUTION = 20
 QUICK_RESOLUTION = 10
+ENSEMBLE = 4
+JITTER_OVER_DX = 1e-3
 
 
 def surface_layer(integ, state):
@@ -87,8 +96,11 @@ def cap_geometry(x, surface, dx):
     return angle, float(lateral.max()) + 0.5 * dx
 
 
-def relax(angle, radius_over_dx):
+def relax(angle, radius_over_dx, seed=None):
+    """One relaxation run; ``seed`` (None: the lattice as it is) jitters the initial positions."""
     state, prm, normal = sessile_drop(DIM, radius_over_dx, VISCOSITY, angle)
+    if seed is not None:
+        state.x += np.random.default_rng(seed).normal(0.0, JITTER_OVER_DX * prm.dx, state.x.shape)
     t_end = SETTLE_VISCOUS_TIMES * viscous_time(VISCOSITY)
     probe = Integrator(state, prm, wall_unit_normal=normal)
     samples = []
@@ -116,7 +128,21 @@ def relax(angle, radius_over_dx):
 
 
 def run_angle(angle, quick=False):
-    res = relax(angle, QUICK_RESOLUTION if quick else RESOLUTION)
+    if quick:
+        members = [relax(angle, QUICK_RESOLUTION)]
+    else:
+        members = [relax(angle, RESOLUTION, seed) for seed in [None, *range(1, ENSEMBLE)]]
+    res = dict(members[0])
+    angles = np.array([r["contact_angle_deg"] for r in members])
+    bases = np.array([r["base_radius_m"] for r in members])
+    base_ref = res["base_radius_ref_m"]
+    res.update(contact_angle_deg=float(angles.mean()), angle_error_deg=abs(float(angles.mean()) - angle),
+               base_radius_m=float(bases.mean()), base_error=abs(float(bases.mean()) - base_ref) / base_ref,
+               base_radius_outermost_m=float(np.mean([r["base_radius_outermost_m"] for r in members])),
+               wall_time_s=float(sum(r["wall_time_s"] for r in members)),
+               ensemble=[{"seed": seed, "contact_angle_deg": r["contact_angle_deg"],
+                          "base_error_signed": r["base_radius_m"] / base_ref - 1.0, "wall_time_s": r["wall_time_s"]}
+                         for seed, r in zip([None, *range(1, len(members))], members)])
 
     def plot(path):
         with figure(path, 2, (10, 3.5)) as (ax, ax2):
@@ -124,9 +150,10 @@ def run_angle(angle, quick=False):
             ax.plot(x[:, 0] * 1e3, x[:, 1] * 1e3, ".", ms=2)
             ax.set_aspect("equal")
             ax.set_xlabel("x (mm)")
-            ax.set_title(f"sessile {angle:g} deg: {res['contact_angle_deg']:.1f} deg, base "
+            ax.set_title(f"sessile {angle:g} deg, mean of {len(members)}: {res['contact_angle_deg']:.1f} deg, base "
                          f"{res['base_radius_m'] * 1e3:.3f} mm (cap {res['base_radius_ref_m'] * 1e3:.3f})", fontsize=9)
-            ax2.plot(np.array(res["history"]["t_s"]) * 1e3, res["history"]["angle_deg"])
+            for r in members:
+                ax2.plot(np.array(r["history"]["t_s"]) * 1e3, r["history"]["angle_deg"], lw=0.8)
             ax2.axhline(angle, color="k", lw=0.8)
             ax2.set_xlabel("t (ms)")
             ax2.set_ylabel("contact angle (deg)")
