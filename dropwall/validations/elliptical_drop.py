@@ -7,8 +7,8 @@ no physical viscosity, u = -100 x, v = 100 y. b = the largest particle y at 7.6 
 curve is the RK4 solution of Monaghan's ODEs (validation/reference/monaghan1994_elliptical_drop_analytic.csv).
 
 b alone does not say whether the drop keeps its shape, so the result also holds the other semi-axis,
-a = the largest particle |x| (the particles at (+-1, 0) are material points on the surface, as the one
-at (0, 1) is), against the exact a, and the number of particles outside the exact ellipse: the exact flow
+a = half the particles' x extent (the particles at (+-1, 0) are material points on the surface, as the
+one at (0, 1) is), against the exact a, and the number of particles outside the exact ellipse: the exact flow
 is affine, so every particle, starting inside the unit circle, stays inside it.
 """
 import numpy as np

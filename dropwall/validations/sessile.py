@@ -28,7 +28,6 @@ import math
 from types import SimpleNamespace
 
 import numpy as np
-
 from numba import njit
 
 from ..sph.integrator import Integrator
