@@ -30,10 +30,11 @@ runs only: the liquid-gas form (rates.interphase_pressure_term) is left as it is
 
 Off by default (numerics.pressure_correction): it takes the 2-D mode-2 period from 5-8 % fast to
 within 2.8 % (validation/results/oscillation-2d.json) and the default impact to within 3 % of
-Basilisk (README), but a 2-D drop resting at 120 deg on a wall, whose symmetry breaks from round-off
-in either form, then rocks at ~1e-2 m/s instead of ~1e-3 m/s, and its base radius misses the cap's by
-8 % (3.8 % without); with particle shifting off the drop keeps its symmetry, so shifting drives the
-rocking. Until that is understood it is an option.
+Basilisk (README); the 120 deg sessile drop, once the reason to hold it back, misses its base radius
+alike with and without it over the validation's ensemble (8.0 % and 7.8 %), and the elliptical drop
+keeps its shape far better with it (6 particles outside the exact ellipse against 544) though its
+one figure, b, reads 1.15 % short against 0.28 %. Switching the default waits for a rerun of every
+committed validation.
 """
 import math
 
