@@ -33,8 +33,9 @@ within 2.8 % (validation/results/oscillation-2d.json) and the default impact to 
 Basilisk (README); the 120 deg sessile drop, once the reason to hold it back, misses its base radius
 alike with and without it over the validation's ensemble (8.0 % and 7.8 %), and the elliptical drop
 keeps its shape far better with it (6 particles outside the exact ellipse against 544) though its
-one figure, b, reads 1.15 % short against 0.28 %. Switching the default waits for a rerun of every
-committed validation.
+one figure, b, reads 1.15 % short against 0.28 %. What holds it back: the 3-D mode-2 period runs 6.4 %
+slow with it at R/dx = 15 (0.9 % fast without), a softness near the surface that the spurious spring
+happened to cancel.
 """
 import math
 
