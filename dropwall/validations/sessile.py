@@ -127,10 +127,8 @@ def relax(angle, radius_over_dx, seed=None):
 
 
 def run_angle(angle, quick=False):
-    if quick:
-        members = [relax(angle, QUICK_RESOLUTION)]
-    else:
-        members = [relax(angle, RESOLUTION, seed) for seed in [None, *range(1, ENSEMBLE)]]
+    seeds = [None] if quick else [None, *range(1, ENSEMBLE)]
+    members = [relax(angle, QUICK_RESOLUTION if quick else RESOLUTION, seed) for seed in seeds]
     res = dict(members[0])
     angles = np.array([r["contact_angle_deg"] for r in members])
     bases = np.array([r["base_radius_m"] for r in members])
@@ -141,7 +139,7 @@ def run_angle(angle, quick=False):
                wall_time_s=float(sum(r["wall_time_s"] for r in members)),
                ensemble=[{"seed": seed, "contact_angle_deg": r["contact_angle_deg"],
                           "base_error_signed": r["base_radius_m"] / base_ref - 1.0, "wall_time_s": r["wall_time_s"]}
-                         for seed, r in zip([None, *range(1, len(members))], members)])
+                         for seed, r in zip(seeds, members)])
 
     def plot(path):
         with figure(path, 2, (10, 3.5)) as (ax, ax2):
