@@ -9,6 +9,7 @@ import pytest
 from dropwall.sph.integrator import Integrator
 from dropwall.sph.params import make_params
 from dropwall.sph.state import ParticleState
+from dropwall.sph.surface_tension import surface_density_norm, surface_density_weight
 from dropwall.sph.timestep import StepCoefficients, stable_step
 
 WIDTH, DEPTH = 20, 12     # periodic film, in particle spacings (dx = 1)
@@ -89,6 +90,28 @@ def test_curvature_of_a_circle_at_its_edge(radius_over_dx):
     _, acc, kappa = _forces(_rings(radius_over_dx), PRM)
     on = kappa != 0.0
     assert np.mean(kappa[on]) * radius_over_dx == pytest.approx(1.0, abs=0.02)
+
+
+@pytest.mark.parametrize("dim", [2, 3])
+def test_the_surface_share_follows_a_stretched_surface(dim):
+    # the coverage that divides each surface particle's force is a sum of W_s over the surface layer; for
+    # the force to keep integrating to sigma kappa per unit area as the surface stretches, that sum over
+    # a flat lattice surface of spacing s must go as s^-(d - 1). The Gaussian's lattice sums follow it to
+    # its aliasing error exp(-(2 pi 0.7 dx / s)^2 / 2) ~ 1e-4 and the truncation at 2 h, 0.3 % in the
+    # exponent; the Wendland kernel in its place gives s^-0.86 (row) and s^-1.83 (square)
+    h = 1.3
+    norm = surface_density_norm(dim, h, 1.0)
+    ticks = np.arange(-6, 7, dtype=float)
+    lattice = np.stack(np.meshgrid(*([ticks] * (dim - 1)), indexing="ij"), axis=-1).reshape(-1, dim - 1)
+
+    def lattice_sum(spacing):
+        q = np.linalg.norm(lattice * spacing, axis=1) / h
+        return sum(surface_density_weight(float(qi), norm) for qi in q)
+
+    assert lattice_sum(1.0) == pytest.approx(1.0, rel=1e-12)
+    for stretch in (0.9, 0.98, 1.02, 1.1):
+        exponent = -math.log(lattice_sum(stretch)) / math.log(stretch)
+        assert exponent == pytest.approx(dim - 1, rel=0.005)
 
 
 def test_the_half_drop_balance_gives_the_laplace_pressure():

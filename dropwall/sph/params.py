@@ -7,7 +7,7 @@ import numpy as np
 from .eos import EOS_IDS
 from .phases import GAMMA_GAS, gas_sound_speed
 from .kernels import KERNEL_IDS, SUPPORT_RADIUS, kernel_dwdq, kernel_norm
-from .surface_tension import surface_kernel_norm
+from .surface_tension import surface_density_norm
 
 LAPLACIAN_EPS = 0.01  # eps = LAPLACIAN_EPS h^2 in the 1/(r^2 + eps) of the second-derivative operators
 
@@ -36,7 +36,7 @@ class SPHParams(NamedTuple):
     gz: float
     shift: float          # particle-shifting coefficient (0 = off)
     sigma: float          # surface tension (N/m); 0 switches surface tension off
-    surface_kernel_norm: float  # surface_tension.surface_kernel_norm: tangential weight of the surface layer
+    surface_density_norm: float  # surface_tension.surface_density_norm: tangential weight of the surface layer
     wetting: bool         # impose the static contact angle at the walls (wetting.py)
     cos_theta: float      # cos and sin of the static contact angle, measured through the liquid
     sin_theta: float
@@ -115,7 +115,7 @@ def make_params(dim, kernel, dx, smoothing_ratio, rho0, c0, eos="tait", gamma=7.
                      grad_lattice=grad_lattice,
                      visc_lattice=1.0 / viscous_lattice_factor(kid, dim, smoothing_ratio),
                      alpha_av=alpha, beta_av=beta, delta=delta, gx=g[0], gy=g[1], gz=g[2], shift=shift,
-                     sigma=sigma, surface_kernel_norm=surface_kernel_norm(kid, dim, smoothing_ratio, dx),
+                     sigma=sigma, surface_density_norm=surface_density_norm(dim, smoothing_ratio, dx),
                      wetting=sigma > 0.0 and contact_angle is not None,
                      cos_theta=math.cos(math.radians(contact_angle or 90.0)),
                      sin_theta=math.sin(math.radians(contact_angle or 90.0)),

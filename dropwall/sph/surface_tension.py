@@ -29,11 +29,18 @@ f = sigma kappa n (force per volume, n = grad c), applied to the particles of th
 * Area per particle: the force must integrate to sigma kappa per unit area across the surface, but
   |n| is sampled on the liquid side only and only the surface layer takes the force. So the force of
   particle a is divided by the local coverage sum_b V_b |n_b| W_s(|tau_ab|) over the surface layer,
-  W_s the kernel used as a (d-1)-dimensional weight over tangential distances and calibrated to sum
-  to one on a flat lattice surface (:func:`surface_kernel_norm`, like the gradient calibration in
-  params.py): |n_a| V_a / coverage is the share of the surface particle a stands for. (A constant
-  from the flat lattice instead, 0.44 at h = 1.3 dx, left the Laplace pressure 5 % high: a relaxed
-  surface has more partly exposed particles than the lattice.)
+  W_s a (d-1)-dimensional weight over tangential distances calibrated to sum to one on a flat lattice
+  surface (:func:`surface_density_norm`, like the gradient calibration in params.py): |n_a| V_a /
+  coverage is the share of the surface particle a stands for. (A constant from the flat lattice
+  instead, 0.44 at h = 1.3 dx, left the Laplace pressure 5 % high: a relaxed surface has more partly
+  exposed particles than the lattice.) W_s is a Gaussian of standard deviation ``SURFACE_DENSITY_WIDTH``
+  h, shifted to zero at the support 2 h (:func:`surface_density_weight`), not the SPH kernel: the
+  share must follow the surface as it stretches, and a sum of the Wendland kernel over a row of
+  spacing s at h = 1.3 dx changes only as s^-0.86 (s^-1.83 over a square lattice, against s^-1 and
+  s^-2), its transform being large at the lattice wavenumber 2 pi / s. That lag is a spurious spring:
+  on a relaxed drop strained into mode 2 it added 4 % (2-D) to the capillary restoring force, at every
+  resolution. The Gaussian's transform there is exp(-(2 pi 0.7)^2 / 2) = 6e-5 at s = dx, and its sums
+  follow s^-0.998 (row) and s^-2.000 (square lattice) (tests/test_surface_tension.py).
 * Curvatures sharper than (d - 1)/h are capped at it: below the smoothing length nothing is resolved,
   and the cap bounds the force, so the capillary time-step limit holds for fragments too.
 * Wetting (static contact angle theta, through the liquid): a surface particle less than
@@ -63,6 +70,7 @@ CONTACT_LINE_HEIGHT = 1.0  # a surface particle less than this many dx above a w
 CONTACT_GHOSTS = 2         # ghost points per contact-line particle, one dx apart along the imposed surface
 MAX_CURVATURE_H = 1.0     # |kappa| is capped at (d - 1) / h: a radius of curvature below h is not resolved,
 #                            and the cap bounds the force, so the capillary time-step limit holds
+SURFACE_DENSITY_WIDTH = 0.54  # standard deviation of W_s in h (0.7 dx at h = 1.3 dx)
 CONTACT_MIN_TILT = 0.2     # |tangential part of n^| below this (surface within 11.5 deg of parallel to the
 #                            wall, e.g. a film one particle thick): no contact line is recognised, no ghosts
 
@@ -184,7 +192,7 @@ def surface_tension_acceleration(x, m, rho, sigma, normal, wall_gap, wall_dir, f
     reach2 = (SUPPORT_RADIUS * h) ** 2
     nb = 3 if dim == 2 else 6
     w0 = kernel_value(prm.kernel, 0.0, prm.kernel_norm)
-    w0_surface = kernel_value(prm.kernel, 0.0, prm.surface_kernel_norm)
+    w0_surface = surface_density_weight(0.0, prm.surface_density_norm)
     m_over_rho = m / rho
     for a in prange(n):
         curvature[a] = 0.0
@@ -220,8 +228,8 @@ def surface_tension_acceleration(x, m, rho, sigma, normal, wall_gap, wall_dir, f
             zeta = (d0 * n0 + d1 * n1 + d2 * n2) / h
             tau1, tau2 = (d0 * s0 + d1 * s1 + d2 * s2) / h, (d0 * u0 + d1 * u1 + d2 * u2) / h
             mag_b = math.sqrt(normal[b, 0] ** 2 + normal[b, 1] ** 2 + normal[b, 2] ** 2)
-            coverage += m_over_rho[b] * mag_b * kernel_value(prm.kernel, math.sqrt(tau1 * tau1 + tau2 * tau2),
-                                                           prm.surface_kernel_norm)
+            coverage += m_over_rho[b] * mag_b * surface_density_weight(math.sqrt(tau1 * tau1 + tau2 * tau2),
+                                                                       prm.surface_density_norm)
             _add_point(dim, w, zeta, tau1, tau2, phi, mat, rhs)
             count += 1
             if prm.wetting and wall_gap[b] < CONTACT_LINE_HEIGHT * prm.dx:
@@ -258,14 +266,23 @@ def surface_tension_acceleration(x, m, rho, sigma, normal, wall_gap, wall_dir, f
             acc[a, 2] += scale * f2
 
 
-def surface_kernel_norm(kernel, dim, smoothing_ratio, dx):
-    """Normalisation (1/m^(dim-1)) of the kernel used as a (dim-1)-dimensional weight over tangential
-    distances in the surface layer, such that it sums to exactly one over a flat lattice surface of
-    spacing ``dx`` (the same lattice calibration as params.gradient_lattice_factor)."""
+@njit(cache=True, inline="always")
+def surface_density_weight(q, norm):
+    """W_s(q) = norm (exp(-q^2 / 2 w^2) - exp(-2 / w^2)) for q = |tau| / h < 2, w = SURFACE_DENSITY_WIDTH;
+    0 beyond."""
+    if q >= SUPPORT_RADIUS:
+        return 0.0
+    inv = 0.5 / (SURFACE_DENSITY_WIDTH * SURFACE_DENSITY_WIDTH)
+    return norm * (math.exp(-q * q * inv) - math.exp(-SUPPORT_RADIUS * SUPPORT_RADIUS * inv))
+
+
+def surface_density_norm(dim, smoothing_ratio, dx):
+    """Normalisation (1/m^(dim-1)) of W_s such that it sums to exactly one over a flat lattice surface
+    of spacing ``dx`` (the same lattice calibration as params.gradient_lattice_factor)."""
     h = smoothing_ratio
     reach = int(math.ceil(SUPPORT_RADIUS * h))
     ticks = np.arange(-reach, reach + 1, dtype=float)
     pts = np.stack(np.meshgrid(*([ticks] * (dim - 1)), indexing="ij"), axis=-1).reshape(-1, dim - 1)
     q = np.sqrt((pts ** 2).sum(axis=1)) / h
-    total = sum(kernel_value(kernel, float(qi), 1.0) for qi in q)
+    total = sum(surface_density_weight(float(qi), 1.0) for qi in q)
     return 1.0 / (total * dx ** (dim - 1))
