@@ -146,3 +146,53 @@ def test_capillary_limit_joins_the_time_step():
     dt, limit = stable_step(prm, StepCoefficients(), 0.0, 0.0, prm.mu / prm.rho0, prm.sigma)
     assert limit == "capillary"
     assert dt == pytest.approx(0.25 * math.sqrt(1000.0 * (1.3e-6) ** 3 / (2 * math.pi * 0.072)))
+
+
+def _strained_csf(state, prm, eps):
+    """(force of the surface tension, curvature, position from the centre of mass) of every particle of
+    ``state`` strained to the mode-2 shape (1 + eps, 1 / (1 + eps)), in the order of state.ids."""
+    centre = np.average(state.x, axis=0, weights=state.m)
+    x = centre + (state.x - centre) * np.array([1.0 + eps, 1.0 / (1.0 + eps)])
+    acc, curvature = [], None
+    for p in (prm, prm._replace(sigma=0.0)):
+        st = ParticleState(x=x.copy(), v=np.zeros_like(x), rho=state.rho.copy(), m=state.m.copy(),
+                           ids=state.ids.copy(), wall_x=np.zeros((0, 2)), wall_v=np.zeros((0, 2)),
+                           wall_volume=state.wall_volume)
+        integ = Integrator(st, p)
+        lists = integ._current_neighbours(st)              # sorts the particles
+        order = np.argsort(st.ids)
+        acc.append(integ._rates(st, st.x, st.v, st.rho, lists)[0][order])
+        curvature = integ.curvature[order] if curvature is None else curvature
+    return st.m[order, None] * (acc[0] - acc[1]), curvature, (st.x - centre)[order]
+
+
+def test_the_surface_share_does_no_work_on_an_area_preserving_strain():
+    # A relaxed 2-D drop (R/dx = 20) strained into mode 2, xi = (x, -y) per unit strain. Write each
+    # surface particle's force as sigma kappa_a A_a (A_a its area vector); the generalised force
+    # sum F . xi then splits into a curvature part sigma sum dkappa A . xi, the capillary spring, and
+    # an area part sigma sum kappa d(A . xi), which must vanish: for the exact surface A . xi per
+    # particle does not change under an area-preserving strain (oscillation.py's mode). With the
+    # Wendland kernel as W_s it was 4.1 % of the capillary spring 3 pi sigma R at every resolution (the
+    # 2-D mode-2 period 2 % fast); the Gaussian's share follows the stretch to 0.2 %, which leaves the area
+    # part at 0.01 %. The curvature part sits below the exact spring by the surface layer's offset:
+    # the layer's centres lie 0.41 dx inside the edge and move by the strain of their own radius, which
+    # costs (d + 1) (R - R_c) / R, 6 % at R/dx = 20.
+    from dropwall.validations.common import advance
+    from dropwall.validations.drops import RADIUS, SIGMA, free_drop
+    state, prm = free_drop(2, 20, 1e-2)
+    advance(state, prm, 3e-3)                               # the lattice's surface relaxes
+    state.v[:] = 0.0
+    eps = 0.02
+    plus, minus, rest = (_strained_csf(state, prm, e) for e in (eps, -eps, 0.0))
+    spring = 3.0 * math.pi * SIGMA * RADIUS
+
+    def area_dot_xi(force, kappa, d):
+        on = kappa != 0.0
+        area = np.zeros_like(force)
+        area[on] = force[on] / (SIGMA * kappa[on, None])
+        return np.einsum("ij,ij->i", area, d * np.array([1.0, -1.0]))
+
+    area_part = SIGMA * np.sum(rest[1] * (area_dot_xi(*plus) - area_dot_xi(*minus))) / (2.0 * eps)
+    curvature_part = SIGMA * np.sum((plus[1] - minus[1]) * area_dot_xi(*rest)) / (2.0 * eps)
+    assert abs(area_part) < 0.01 * spring
+    assert 0.90 * spring < -curvature_part < 1.0 * spring
