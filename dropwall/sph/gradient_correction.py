@@ -16,8 +16,8 @@ Why: with the constant lattice calibration alone (params.gradient_lattice_factor
 p0 does work on an area-preserving strain of the particle arrangement, -p0 sum_a V_a (tr E M_a) != 0
 once M_a is anisotropic. In a free drop p0 = sigma kappa, so that work is a spurious spring of the
 same order as the capillary one: measured on a relaxed 2-D drop strained into mode 2, it adds 12 %
-(R/dx = 20) to 15 % (R/dx = 40) to the capillary restoring force, and the oscillation-2d period came
-out 5-8 % short, worse with resolution. With L_a the interior's share vanishes (0.3 %, see
+(R/dx = 20) to 15 % (R/dx = 40) to the capillary restoring force, and the oscillation-2d period comes
+out 3.3-5.2 % short at R/dx = 20-40, worse with resolution. With L_a the interior's share vanishes (0.3 %, see
 tests/test_gradient_correction.py).
 
 At a free surface M_a is deficient along the normal (about 0.5 on the outer layer of a lattice) and its
@@ -28,14 +28,15 @@ of c M_a rises from ``FULL_SUPPORT_LOW`` to ``FULL_SUPPORT_HIGH``. Continuity ta
 (rates._neighbour_share), so that the pressure's power still balances p dV/dt pair by pair. Single-phase
 runs only: the liquid-gas form (rates.interphase_pressure_term) is left as it is.
 
-Off by default (numerics.pressure_correction): it takes the 2-D mode-2 period from 5-8 % fast to
-within 2.8 % (validation/results/oscillation-2d.json) and the default impact to within 3 % of
-Basilisk (README); the 120 deg sessile drop, once the reason to hold it back, misses its base radius
-alike with and without it over the validation's ensemble (8.0 % and 7.8 %), and the elliptical drop
-keeps its shape far better with it (6 particles outside the exact ellipse against 544) though its
-one figure, b, reads 1.15 % short against 0.28 %. What holds it back: the 3-D mode-2 period runs 6.4 %
-slow with it at R/dx = 15 (0.9 % fast without), a softness near the surface that the spurious spring
-happened to cancel.
+Off by default (numerics.pressure_correction). With it the 2-D mode-2 period converges to Lamb's from
+above, +7.1 / +2.4 / +0.7 / +0.6 % at R/dx = 10 / 20 / 30 / 40 (validation/results/oscillation-2d.json),
+and the default impact came within 3 % of Basilisk (README). What holds it back: what it leaves is
+the surface layer's own deficit, a capillary spring short by about (d + 1)(R - R_c)/R (R_c the radius
+of the surface layer's centres), which at the resolutions affordable in 3-D the spurious spring
+happens to cancel (oscillation-3d +0.4 % without at R/dx = 15; 6.4 % slow with it, measured before
+the surface share was made exact, slower now); and elliptical-drop's b reads 1.15 % short with it
+(0.28 % without, target 1 %), though the drop keeps its shape far better (6 particles outside the
+exact ellipse against 544).
 """
 import math
 
