@@ -70,7 +70,8 @@ CONTACT_LINE_HEIGHT = 1.0  # a surface particle less than this many dx above a w
 CONTACT_GHOSTS = 2         # ghost points per contact-line particle, one dx apart along the imposed surface
 MAX_CURVATURE_H = 1.0     # |kappa| is capped at (d - 1) / h: a radius of curvature below h is not resolved,
 #                            and the cap bounds the force, so the capillary time-step limit holds
-SURFACE_DENSITY_WIDTH = 0.54  # standard deviation of W_s in h (0.7 dx at h = 1.3 dx)
+SURFACE_DENSITY_WIDTH = 0.54  # standard deviation of W_s in h: 0.7 dx at h = 1.3 dx (its lattice sums then follow
+#                               a stretch to 0.2 %; at h = 1.1 dx, 0.6 dx, to 2.3 %)
 CONTACT_MIN_TILT = 0.2     # |tangential part of n^| below this (surface within 11.5 deg of parallel to the
 #                            wall, e.g. a film one particle thick): no contact line is recognised, no ghosts
 
