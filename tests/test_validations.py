@@ -83,12 +83,21 @@ def test_laplace_in_gas_quick():
 
 
 def test_oscillation_2d_quick_period():
-    # the ladder of the full validation: +0.1 / -5.4 / -7.4 / -7.9 % at R/dx = 10 / 20 / 30 / 40, the
-    # spurious spring of README "A spurious capillary spring" growing with resolution (with
-    # numerics.pressure_correction +5.1 / +0.8 / -2.4 / -2.8 %); at 10 this bound only guards against a
+    # the ladder of the full validation: +1.5 / -3.3 / -4.5 / -5.2 % at R/dx = 10 / 20 / 30 / 40, the
+    # pressure's spurious spring of README "three springs" outgrowing the surface layer's deficit (with
+    # numerics.pressure_correction +7.1 / +2.4 / +0.7 / +0.6 %); at 10 this bound only guards against a
     # broken restoring force
     result = REGISTRY["oscillation-2d"].run(quick=True)
     assert result["error"] <= 0.10
+
+
+def test_sheet_quick_retracts_no_faster_than_taylor_culick():
+    # a sheet 4 spacings thick over its first 30 spacings of travel: the rim's momentum balance bounds
+    # its speed by u_TC = sqrt(2 sigma / (rho t)) (5 % for the straight-line fit over a finite window);
+    # the lower bound, half of u_TC, catches a surface tension that stops pulling on a thin sheet (one
+    # 2-spacing sheet did not retract at all, README); this model reads 0.77 here, 0.90 over 60 spacings
+    result = REGISTRY["sheet-retraction"].run(quick=True)
+    assert 0.5 <= result["value"] <= 1.05
 
 
 @pytest.mark.parametrize("name", ["sessile-30", "sessile-120"])

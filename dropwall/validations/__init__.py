@@ -3,7 +3,8 @@
 Results go to validation/results/NAME.json (+ NAME.png); the fields are documented in
 :func:`dropwall.validations.common.finish`.
 """
-from . import beta_max_map, elliptical_drop, hydrostatic, impact_basilisk, impact_chandra, laplace, oscillation, poiseuille, sessile
+from . import (beta_max_map, elliptical_drop, hydrostatic, impact_basilisk, impact_chandra, laplace, oscillation, poiseuille,
+               sessile, sheet_retraction)
 
 REGISTRY = {
     "elliptical-drop": elliptical_drop,
@@ -16,6 +17,7 @@ REGISTRY = {
     "oscillation-2d": oscillation.OSCILLATION_2D,
     "oscillation-3d": oscillation.OSCILLATION_3D,
     **sessile.SESSILE,
+    "sheet-retraction": sheet_retraction,
     "impact-basilisk": impact_basilisk,
     "beta-max-map": beta_max_map,
 }
