@@ -33,10 +33,9 @@ above, +7.1 / +2.4 / +0.7 / +0.6 % at R/dx = 10 / 20 / 30 / 40 (validation/resul
 and the default impact came within 3 % of Basilisk (README). What holds it back: what it leaves is
 the surface layer's own deficit, a capillary spring short by about (d + 1)(R - R_c)/R (R_c the radius
 of the surface layer's centres), which at the resolutions affordable in 3-D the spurious spring
-happens to cancel (oscillation-3d +0.4 % without at R/dx = 15; 6.4 % slow with it, measured before
-the surface share was made exact, slower now); and elliptical-drop's b reads 1.15 % short with it
-(0.28 % without, target 1 %), though the drop keeps its shape far better (6 particles outside the
-exact ellipse against 544).
+happens to cancel (oscillation-3d at R/dx = 15: +0.4 % without, +8.2 % slow with it); and
+elliptical-drop's b reads 1.15 % short with it (0.28 % without, target 1 %), though the drop keeps
+its shape far better (6 particles outside the exact ellipse against 544).
 """
 import math
 
