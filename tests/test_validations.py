@@ -92,10 +92,10 @@ def test_oscillation_2d_quick_period():
 
 
 def test_sheet_quick_retracts_no_faster_than_taylor_culick():
-    # a sheet 4 spacings thick over its first 30 spacings of travel: the rim's momentum balance bounds
+    # a sheet 4 spacings thick over its first 8 thicknesses of travel: the rim's momentum balance bounds
     # its speed by u_TC = sqrt(2 sigma / (rho t)) (5 % for the straight-line fit over a finite window);
     # the lower bound, half of u_TC, catches a surface tension that stops pulling on a thin sheet (one
-    # 2-spacing sheet did not retract at all, README); this model reads 0.77 here, 0.90 over 60 spacings
+    # 2-spacing sheet did not retract at all, README); this model reads 0.78 here, 0.98 over 15 thicknesses
     result = REGISTRY["sheet-retraction"].run(quick=True)
     assert 0.5 <= result["value"] <= 1.05
 

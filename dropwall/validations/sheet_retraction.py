@@ -30,7 +30,8 @@ SUMMARY = "free 2-D sheet retracting under surface tension: rim speed vs Taylor-
 VISCOSITY = 1.0e-3
 DX = 20e-6
 LAYERS = (2, 3, 4, 6, 8)
-QUICK_LAYERS = (4,)
+REPORTED_LAYERS = 4      # the sheet whose speed is the result's value
+QUICK_LAYERS = (REPORTED_LAYERS,)
 TRAVEL = 15              # the run lasts while the rim travels this many sheet thicknesses at u_TC
 QUICK_TRAVEL = 8
 MARGIN = 40              # spacings of sheet left beyond the rim's travel at each end
@@ -72,7 +73,7 @@ def retract(layers, travel=TRAVEL):
 def run(quick=False):
     travel = QUICK_TRAVEL if quick else TRAVEL
     sheets = [retract(k, travel) for k in (QUICK_LAYERS if quick else LAYERS)]
-    main = next(s for s in sheets if s["layers"] == 4)
+    main = next(s for s in sheets if s["layers"] == REPORTED_LAYERS)
 
     def plot(path):
         with figure(path) as ax:
