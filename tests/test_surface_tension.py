@@ -141,6 +141,42 @@ def test_contact_line_is_pulled_towards_the_static_angle(angle, direction):
     assert direction * outward.sum() > 0.0
 
 
+def _contact_line(x, wall, angle=30.0):
+    """Flags of surface_tension.contact_line_particles for liquid ``x`` on the wall particles ``wall``."""
+    dim = x.shape[1]
+    prm = make_params(dim, "hyperbolic", 1.0, 1.3, 1.0, 1.0, sigma=1.0, contact_angle=angle)
+    st = ParticleState(x=x, v=np.zeros_like(x), rho=np.full(len(x), 1.0), m=np.ones(len(x)), ids=np.arange(len(x)),
+                       wall_x=wall, wall_v=np.zeros_like(wall), wall_volume=1.0)
+    normal = np.zeros_like(wall)
+    normal[:, -1] = 1.0
+    integ = Integrator(st, prm, wall_unit_normal=normal)
+    lists = integ._current_neighbours(st)                  # sorts the particles
+    integ._rates(st, st.x, st.v, st.rho, lists)
+    return st.x, integ.on_contact_line
+
+
+def test_the_contact_line_is_where_the_liquid_ends_along_the_wall():
+    # a 90 deg cap of rings on a wall: the contact line is held by the outermost particle less than a
+    # spacing above the wall on its side (the rings leave one on the left; on the right the nearest is
+    # 1.0 dx up, not below the height)
+    x, wall = _half_disc_on_wall(15)
+    xs, on_line = _contact_line(x, wall)
+    near = xs[:, 1] < 1.0                                  # the wall surface is y = 0
+    assert on_line.sum() >= 1
+    for a in np.flatnonzero(on_line):
+        side = near & (np.sign(xs[:, 0]) == np.sign(xs[a, 0]))
+        assert abs(xs[a, 0]) == np.abs(xs[side, 0]).max()
+    # a film one spacing thick, jittered by up to 0.3 dx so that every normal tilts: only its two ends
+    # hold a contact line (by the height alone, every particle would, and the ghosts under each press
+    # the film onto the wall)
+    rng = np.random.default_rng(7)
+    film = np.array([(i + 0.5, 0.5) for i in range(-30, 30)]) + rng.uniform(-0.3, 0.3, (60, 2)) * [1.0, 0.5]
+    floor = np.array([(i + 0.5, -(j + 0.5)) for i in range(-40, 40) for j in range(4)], float)
+    xs, on_line = _contact_line(film, floor)
+    assert np.any(on_line[xs[:, 0] > 28.0]) and np.any(on_line[xs[:, 0] < -28.0])
+    assert not np.any(on_line[np.abs(xs[:, 0]) < 28.0])
+
+
 def test_capillary_limit_joins_the_time_step():
     prm = make_params(2, "hyperbolic", 1e-6, 1.3, 1000.0, 1.0, sigma=0.072)
     dt, limit = stable_step(prm, StepCoefficients(), 0.0, 0.0, prm.mu / prm.rho0, prm.sigma)

@@ -169,3 +169,18 @@ def test_contact_half_width_reads_the_edge_of_a_liquid_block_on_a_wall():
     moved[edge, 0] += np.sign(moved[edge, 0]) * 0.2 * dx
     shifted = contact_half_width(moved, vol, wall, dx * dx, prm) - 7 * dx
     assert 0.0 < shifted < 0.2 * dx
+
+
+@pytest.mark.parametrize("angle", [30.0, 90.0, 120.0])
+def test_cap_half_width_integrates_to_the_cap_area(angle):
+    # the sessile reference: a circular segment of area A at the contact angle, read at a height; its
+    # width integrated over its height must give A back (adaptive quadrature to 1e-8 relative, the square
+    # root at the top resolved by subdivision), and at the wall it is the base
+    from scipy.integrate import quad
+    from dropwall.validations.drops import cap_base_radius, cap_half_width
+    area = 1.5e-6
+    radius = cap_base_radius(2, area, angle) / math.sin(math.radians(angle))
+    top = radius * (1.0 - math.cos(math.radians(angle)))
+    integral = quad(lambda z: 2.0 * cap_half_width(2, area, angle, z), 0.0, top, epsabs=0.0, epsrel=1e-10, limit=200)[0]
+    assert integral == pytest.approx(area, rel=1e-8)
+    assert cap_half_width(2, area, angle, 0.0) == pytest.approx(cap_base_radius(2, area, angle), rel=1e-12)

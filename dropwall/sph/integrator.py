@@ -96,6 +96,7 @@ class Integrator:
         self.normal = np.zeros((state.n_fluid, 3))
         self.wall_gap = np.full(state.n_fluid, np.inf)
         self.wall_dir = np.zeros((state.n_fluid, 3))
+        self.on_contact_line = np.zeros(state.n_fluid, dtype=np.bool_)   # surface_tension.contact_line_particles
         self.ws = Workspace(state.n_fluid, dim, half_kick=scheme == "leapfrog", correction=prm.pressure_correction)
         self.box = np.zeros(3)
         self.periodic_lower = np.zeros(3)
@@ -199,7 +200,8 @@ class Integrator:
         if prm.sigma > 0.0:
             with self.times("curvature_csf"):
                 surface_tension_acceleration(x, state.m, rho, self.properties.sigma, self.normal, self.wall_gap,
-                                             self.wall_dir, ffs, ff, self.box, self.prm, acc, self.curvature)
+                                             self.wall_dir, ffs, ff, self.box, self.prm, acc, self.curvature,
+                                             self.on_contact_line)
         return acc, drho
 
     def pressure(self, state):

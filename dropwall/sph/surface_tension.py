@@ -44,10 +44,18 @@ f = sigma kappa n (force per volume, n = grad c), applied to the particles of th
 * Curvatures sharper than (d - 1)/h are capped at it: below the smoothing length nothing is resolved,
   and the cap bounds the force, so the capillary time-step limit holds for fragments too.
 * Wetting (static contact angle theta, through the liquid): a surface particle less than
-  ``CONTACT_LINE_HEIGHT`` dx above a wall is on the contact line, and its fit, and the fits of its
-  surface neighbours, also see ``CONTACT_GHOSTS`` ghost points on the straight continuation of the
-  surface into the wall at theta, from the particle along t = cos(theta) o - sin(theta) e (e the
-  wall normal, o the outward direction along the wall, from the particle's normal). An actual angle
+  ``CONTACT_LINE_HEIGHT`` dx above a wall is on the contact line if the liquid ends there along the
+  wall: no fluid particle as close to the wall lies ahead of it, at least ``CONTACT_AHEAD`` dx further
+  along its outward direction o and within 45 deg of it (:func:`contact_line_particles`). Its fit,
+  and the fits of its surface neighbours, also see ``CONTACT_GHOSTS`` ghost points on the straight
+  continuation of the surface into the wall at theta, from the particle along t = cos(theta) o -
+  sin(theta) e (e the wall normal, o the outward direction along the wall, from the particle's
+  normal). Without the "liquid ends" condition every particle of a film one or two spacings thick is
+  within the height, and the ghosts under each of them read the film as convex and press it onto the
+  wall: on the default impact's lamella at 8 ms the surface force pressed down with 1.6 x sigma times
+  the contact line's length, more than any surface can (at most sigma per length, sigma sin(theta)
+  for a flat film at theta), and the film's pressure, about 40 Pa from that load, drove its rim out
+  along the wall. An actual angle
   larger than theta then reads as a concave kink and pulls the contact line outward, a smaller one
   as a convex kink and pulls it back: the contact-angle boundary condition of VOF codes (the normal
   at the wall set by theta, as in Brackbill, Kothe & Zemach 1992) in the height-fit form.
@@ -66,7 +74,8 @@ from .neighbours import separation
 
 SURFACE_NORMAL_MIN = 0.2   # h |n| from which a particle belongs to the surface layer
 SURFACE_OFFSET = 0.5       # the liquid's surface lies this many dx outside the centres of its surface layer
-CONTACT_LINE_HEIGHT = 1.0  # a surface particle less than this many dx above a wall is on the contact line
+CONTACT_LINE_HEIGHT = 1.0  # a surface particle less than this many dx above a wall can be on the contact line
+CONTACT_AHEAD = 0.5        # ... if no fluid particle as close to the wall is this many dx or more ahead of it
 CONTACT_GHOSTS = 2         # ghost points per contact-line particle, one dx apart along the imposed surface
 MAX_CURVATURE_H = 1.0     # |kappa| is capped at (d - 1) / h: a radius of curvature below h is not resolved,
 #                            and the cap bounds the force, so the capillary time-step limit holds
@@ -148,6 +157,52 @@ def _add_point(dim, w, zeta, tau1, tau2, phi, mat, rhs):
 
 
 @njit(cache=True, inline="always")
+def _outward_along_wall(n0, n1, n2, e):
+    """(o0, o1, o2, tilt): the outward unit direction along the wall of unit normal ``e`` for a particle of
+    inward unit normal n (minus n's part along the wall, normalised), and the length of that part."""
+    along = n0 * e[0] + n1 * e[1] + n2 * e[2]
+    o0, o1, o2 = -(n0 - along * e[0]), -(n1 - along * e[1]), -(n2 - along * e[2])
+    omag = math.sqrt(o0 * o0 + o1 * o1 + o2 * o2)
+    if omag == 0.0:
+        return 0.0, 0.0, 0.0, 0.0
+    return o0 / omag, o1 / omag, o2 / omag, omag
+
+
+@njit(parallel=True, cache=True)
+def contact_line_particles(x, normal, wall_gap, wall_dir, ff_start, ff, box, prm, on_line):
+    """Set ``on_line[a]`` for the surface particles on a contact line: less than CONTACT_LINE_HEIGHT dx
+    above a wall, their normal tilted from the wall's by CONTACT_MIN_TILT or more, and no fluid particle
+    that near the wall at least CONTACT_AHEAD dx ahead of them along their outward direction o, within
+    45 deg of o (the liquid ends there along the wall)."""
+    dim = prm.dim
+    near = CONTACT_LINE_HEIGHT * prm.dx
+    ahead_min = CONTACT_AHEAD * prm.dx
+    for a in prange(x.shape[0]):
+        on_line[a] = False
+        mag = math.sqrt(normal[a, 0] ** 2 + normal[a, 1] ** 2 + normal[a, 2] ** 2)
+        if not prm.wetting or wall_gap[a] >= near or mag * prm.h < SURFACE_NORMAL_MIN:
+            continue
+        e = wall_dir[a]
+        o0, o1, o2, tilt = _outward_along_wall(normal[a, 0] / mag, normal[a, 1] / mag, normal[a, 2] / mag, e)
+        if tilt < CONTACT_MIN_TILT:
+            continue
+        ends = True
+        for k in range(ff_start[a], ff_start[a + 1]):
+            b = ff[k]
+            if wall_gap[b] >= near:
+                continue
+            d0, d1, d2 = separation(x[b], x, a, box, dim)      # x_b - x_a
+            ahead = d0 * o0 + d1 * o1 + d2 * o2
+            if ahead < ahead_min:
+                continue
+            up = d0 * e[0] + d1 * e[1] + d2 * e[2]
+            if d0 * d0 + d1 * d1 + d2 * d2 - up * up - ahead * ahead < ahead * ahead:
+                ends = False
+                break
+        on_line[a] = ends
+
+
+@njit(cache=True, inline="always")
 def _contact_ghosts(prm, xa, xb, nb_unit, gap, e, n0, n1, n2, s0, s1, s2, u0, u1, u2, phi, mat, rhs):
     """Add the ghost points of contact-line particle b (position ``xb``, inward unit normal ``nb_unit``,
     height ``gap`` above the wall of unit normal ``e``) to the fit of particle a: points on the straight
@@ -155,12 +210,9 @@ def _contact_ghosts(prm, xa, xb, nb_unit, gap, e, n0, n1, n2, s0, s1, s2, u0, u1
     (a fit needs as many real points as it has unknowns, plus one, ghosts included)."""
     h = prm.h
     dim = prm.dim
-    along = nb_unit[0] * e[0] + nb_unit[1] * e[1] + nb_unit[2] * e[2]
-    o0, o1, o2 = -(nb_unit[0] - along * e[0]), -(nb_unit[1] - along * e[1]), -(nb_unit[2] - along * e[2])
-    omag = math.sqrt(o0 * o0 + o1 * o1 + o2 * o2)
+    o0, o1, o2, omag = _outward_along_wall(nb_unit[0], nb_unit[1], nb_unit[2], e)
     if omag < CONTACT_MIN_TILT or prm.sin_theta < 1e-6:
         return 0
-    o0, o1, o2 = o0 / omag, o1 / omag, o2 / omag
     t0 = prm.cos_theta * o0 - prm.sin_theta * e[0]
     t1 = prm.cos_theta * o1 - prm.sin_theta * e[1]
     t2 = prm.cos_theta * o2 - prm.sin_theta * e[2]
@@ -183,10 +235,13 @@ def _contact_ghosts(prm, xa, xb, nb_unit, gap, e, n0, n1, n2, s0, s1, s2, u0, u1
 
 
 @njit(parallel=True, cache=True)
-def surface_tension_acceleration(x, m, rho, sigma, normal, wall_gap, wall_dir, ff_start, ff, box, prm, acc, curvature):
+def surface_tension_acceleration(x, m, rho, sigma, normal, wall_gap, wall_dir, ff_start, ff, box, prm, acc, curvature,
+                                 on_line):
     """Add sigma_a kappa_a (|n_a| / S) n^_a / rho_a to ``acc`` (m/s^2) for the surface layer, sigma_a (N/m)
     the surface tension at particle a (its normal part only: no Marangoni stress); write kappa_a
-    (1/m, 0 off the surface layer or where the fit is singular) to ``curvature``."""
+    (1/m, 0 off the surface layer or where the fit is singular) to ``curvature``. ``on_line`` (bool, N)
+    is scratch: it receives :func:`contact_line_particles`."""
+    contact_line_particles(x, normal, wall_gap, wall_dir, ff_start, ff, box, prm, on_line)
     n = x.shape[0]
     dim = prm.dim
     h = prm.h
@@ -213,7 +268,7 @@ def surface_tension_acceleration(x, m, rho, sigma, normal, wall_gap, wall_dir, f
         ghosts = 0
         coverage = m_over_rho[a] * mag * w0_surface
         unit = np.zeros(3)
-        if prm.wetting and wall_gap[a] < CONTACT_LINE_HEIGHT * prm.dx:
+        if on_line[a]:
             unit[0], unit[1], unit[2] = n0, n1, n2
             ghosts += _contact_ghosts(prm, xa, xa, unit, wall_gap[a], wall_dir[a], n0, n1, n2, s0, s1, s2, u0, u1, u2,
                             phi, mat, rhs)
@@ -233,7 +288,7 @@ def surface_tension_acceleration(x, m, rho, sigma, normal, wall_gap, wall_dir, f
                                                                        prm.surface_density_norm)
             _add_point(dim, w, zeta, tau1, tau2, phi, mat, rhs)
             count += 1
-            if prm.wetting and wall_gap[b] < CONTACT_LINE_HEIGHT * prm.dx:
+            if on_line[b]:
                 xb = np.zeros(3)
                 for d in range(dim):
                     xb[d] = xa[d] + (d0 if d == 0 else (d1 if d == 1 else d2))

@@ -115,3 +115,12 @@ def cap_base_radius(dim, volume, contact_angle):
     if dim == 2:
         return math.sqrt(volume * math.sin(t) ** 2 / (t - math.sin(t) * math.cos(t)))
     return (3.0 * volume * math.sin(t) ** 3 / (math.pi * (2.0 + math.cos(t)) * (1.0 - math.cos(t)) ** 2)) ** (1 / 3)
+
+
+def cap_half_width(dim, volume, contact_angle, height):
+    """Half-width (m) of the same cap at ``height`` (m) above the wall: its surface is the circle (sphere)
+    of radius R = a / sin(theta) centred -R cos(theta) above the wall (a the base radius), so the
+    half-width there is sqrt(R^2 - (height + R cos(theta))^2); at height 0 it is the base radius."""
+    t = math.radians(contact_angle)
+    radius = cap_base_radius(dim, volume, contact_angle) / math.sin(t)
+    return math.sqrt(max(0.0, radius ** 2 - (height + radius * math.cos(t)) ** 2))

@@ -14,8 +14,11 @@ Measured over the last ``MEASURE_FRACTION`` of the run:
   function's mid contour (Morris 2000) measured above a wall. Unlike the outermost wall-adjacent
   particle (at R/dx = 20 the base spans 14 spacings, so one particle more or less on the wall moves
   that reading by 7 %, more than the target), the contour moves continuously with the particles.
-The references are the set angle and the base radius of the circular segment of the drop's area at
-that angle. Targets (issue 3): angle within 5 deg, base radius within 5 %.
+The references are the set angle and the half-width of the circular segment of the drop's area at
+that angle, taken at the height where the width is read (dx/2): a segment at 120 deg overhangs its base,
+and there it is 0.29 dx wider than at the wall (2 % of the base at R/dx = 20), at 30 deg 0.87 dx
+narrower (drops.cap_half_width); the base radius at the wall is reported beside it. Targets (issue 3):
+angle within 5 deg, base radius within 5 %.
 
 One run is one sample of a chaotic process: the drop's left-right symmetry breaks from round-off and
 its contact line moves in stick-slip steps of about a spacing, so at 120 deg a change of the viscosity
@@ -34,7 +37,7 @@ from ..sph.integrator import Integrator
 from ..sph.kernels import SUPPORT_RADIUS, kernel_value
 from ..sph.surface_tension import SURFACE_NORMAL_MIN
 from .common import advance, figure, finish
-from .drops import cap_base_radius, sessile_drop, viscous_time
+from .drops import cap_base_radius, cap_half_width, sessile_drop, viscous_time
 
 ANGLE_TOLERANCE_DEG = 5.0
 BASE_TOLERANCE = 0.05
@@ -114,9 +117,10 @@ def relax(angle, radius_over_dx, seed=None):
     t, th, base, outermost = (np.array(c) for c in zip(*samples))
     late = t >= (1.0 - MEASURE_FRACTION) * t_end
     area = float(np.sum(state.m / state.rho))
-    base_ref = cap_base_radius(DIM, area, angle)
+    base_ref = cap_half_width(DIM, area, angle, 0.5 * prm.dx)
     return {"contact_angle_set_deg": angle, "contact_angle_deg": float(th[late].mean()),
             "base_radius_m": float(base[late].mean()), "base_radius_ref_m": base_ref,
+            "cap_base_radius_at_wall_m": cap_base_radius(DIM, area, angle),
             "base_radius_outermost_m": float(outermost[late].mean()),
             "angle_error_deg": abs(float(th[late].mean()) - angle),
             "base_error": abs(float(base[late].mean()) - base_ref) / base_ref,
@@ -148,7 +152,7 @@ def run_angle(angle, quick=False):
             ax.set_aspect("equal")
             ax.set_xlabel("x (mm)")
             ax.set_title(f"sessile {angle:g} deg, mean of {len(members)}: {res['contact_angle_deg']:.1f} deg, base "
-                         f"{res['base_radius_m'] * 1e3:.3f} mm (cap {res['base_radius_ref_m'] * 1e3:.3f})", fontsize=9)
+                         f"{res['base_radius_m'] * 1e3:.3f} mm (cap at dx/2: {res['base_radius_ref_m'] * 1e3:.3f})", fontsize=9)
             for r in members:
                 ax2.plot(np.array(r["history"]["t_s"]) * 1e3, r["history"]["angle_deg"], lw=0.8)
             ax2.axhline(angle, color="k", lw=0.8)
