@@ -35,6 +35,7 @@ def test_run_directory_contents(small_2d_case, tmp_path):
     assert (frame["beta"][frame["t_s"] < 0] < 2.0 * np.sqrt(1.0 / 12)).all()
     assert (frame["beta_extent"] >= frame["beta"] - 1e-12).all()
     assert (frame["beta_body"] <= frame["beta"] + 1e-12).all()
+    assert summary["beta_body_max"] == frame["beta_body"][frame["t_s"] >= 0].max() <= summary["beta_max"]
     # the start (-0.134 ms), then every multiple of 0.1 ms from -0.1 to 0.4 ms; samples every 0.02 ms likewise
     assert len(list(tmp_path.glob("fluid_*.vtu"))) == 7
     assert (frame["t_s"] < 0).sum() == 7

@@ -2,11 +2,12 @@
 (1.5 mm, 0.93 m/s, 30 deg) and water (2.5 mm, 2.0 m/s, 90 deg), both in 3-D, same properties and set-up.
 
 Reference: validation-data/basilisk/{heptane,water}.csv, column beta_contact (2 x the outermost radius
-where the interface meets the wall / D0), t = 0 at nominal contact. dropwall's beta is its contact
-diameter over D0 (diagnostics.py). Criteria (issue 3): beta_max within 5 % of the reference's, and
+where the interface meets the wall / D0, main liquid body only), t = 0 at nominal contact. It is
+therefore set against dropwall's beta_body, the main body's contact diameter over D0 (diagnostics.py);
+beta with every wetted particle, fragments left on the wall included, is reported beside it
+(``beta_all_max``, ``beta_all_end``). Criteria (issue 3): beta_max within 5 % of the reference's, and
 over the spreading phase (t <= t(beta_max) of the reference) an RMS difference of beta of at most
-5 % of the reference beta_max. The recoil is reported as beta at the end against the reference, and
-beta_body (the main body's wetted diameter, fragments on the wall left out; diagnostics.py) beside it.
+5 % of the reference beta_max. The recoil is reported as beta at the end against the reference.
 Differences known before running: dropwall has no air (Basilisk does), and both codes let the
 contact line move by a numerical slip of about one cell or particle spacing.
 """
@@ -55,14 +56,14 @@ def run(quick=False):
             summary = run_case(case, tmp, progress=False)
             frame = pd.read_csv(f"{tmp}/timeseries.csv")
         ref = pd.read_csv(REFERENCE / "basilisk" / spec["reference"])
-        beta_max, beta_max_ref, t_peak_ref, rms = compare(frame["t_s"], frame["beta"], ref)
+        beta_max, beta_max_ref, t_peak_ref, rms = compare(frame["t_s"], frame["beta_body"], ref)
         t_end_ms = float(frame["t_s"].iloc[-1]) * 1e3
         results.append({"name": spec["name"], "beta_max": beta_max, "beta_max_ref": beta_max_ref,
                         "beta_max_rel_diff": (beta_max - beta_max_ref) / beta_max_ref,
-                        "t_beta_max_s": summary["t_beta_max_s"], "t_beta_max_ref_s": t_peak_ref,
-                        "rms_spreading_rel": rms, "beta_end": float(frame["beta"].iloc[-1]),
-                        "beta_body_max": float(frame["beta_body"].max()),
-                        "beta_body_end": float(frame["beta_body"].iloc[-1]),
+                        "t_beta_max_s": float(frame["t_s"].iloc[int(frame["beta_body"].to_numpy().argmax())]),
+                        "t_beta_max_ref_s": t_peak_ref,
+                        "rms_spreading_rel": rms, "beta_end": float(frame["beta_body"].iloc[-1]),
+                        "beta_all_max": float(frame["beta"].max()), "beta_all_end": float(frame["beta"].iloc[-1]),
                         "beta_end_ref": float(np.interp(t_end_ms, ref["t_ms"], ref["beta_contact"])),
                         "t_end_s": t_end_ms * 1e-3, "We": summary["We"], "Re": summary["Re"],
                         "particles": summary["particles"], "particles_per_diameter": ppd,
@@ -75,8 +76,9 @@ def run(quick=False):
             for ax, r in zip(np.atleast_1d(axes), results):
                 ref, frame = refs[r["name"]], frames[r["name"]]
                 ax.plot(ref["t_ms"], ref["beta_contact"], "k-", label="Basilisk VOF, 256/D0")
-                ax.plot(frame["t_s"] * 1e3, frame["beta"], label=f"dropwall 3-D, {r['particles_per_diameter']}/D0")
-                ax.plot(frame["t_s"] * 1e3, frame["beta_body"], "--", lw=0.8, label="dropwall, main body only")
+                ax.plot(frame["t_s"] * 1e3, frame["beta_body"],
+                        label=f"dropwall 3-D, {r['particles_per_diameter']}/D0, main body")
+                ax.plot(frame["t_s"] * 1e3, frame["beta"], "--", lw=0.8, label="dropwall, every wetted particle")
                 ax.axvline(r["t_beta_max_ref_s"] * 1e3, color="k", lw=0.5, ls=":")
                 ax.set_xlim(0, r["t_end_s"] * 1e3)
                 ax.set_title(f"{r['name']}: beta_max {r['beta_max']:.2f} vs {r['beta_max_ref']:.2f}, "
