@@ -51,11 +51,10 @@ f = sigma kappa n (force per volume, n = grad c), applied to the particles of th
   continuation of the surface into the wall at theta, from the particle along t = cos(theta) o -
   sin(theta) e (e the wall normal, o the outward direction along the wall, from the particle's
   normal). Without the "liquid ends" condition every particle of a film one or two spacings thick is
-  within the height, and the ghosts under each of them read the film as convex and press it onto the
-  wall: on the default impact's lamella at 8 ms the surface force pressed down with 1.6 x sigma times
-  the contact line's length, more than any surface can (at most sigma per length, sigma sin(theta)
-  for a flat film at theta), and the film's pressure, about 40 Pa from that load, drove its rim out
-  along the wall. An actual angle
+  within the height and gets ghosts: on the default impact's lamella at 8 ms 1,851 particles did (634
+  with it, the rims of the lamella and of its holes), and the lamella kept spreading after Basilisk's
+  plateau (beta_max 4.89 against 4.07 at 20 per D0; 3.84 with it, then receding as Basilisk does).
+  An actual angle
   larger than theta then reads as a concave kink and pulls the contact line outward, a smaller one
   as a convex kink and pulls it back: the contact-angle boundary condition of VOF codes (the normal
   at the wall set by theta, as in Brackbill, Kothe & Zemach 1992) in the height-fit form.
