@@ -2,8 +2,9 @@
 beta(t) through spreading and recoil on a resolution ladder, with the cost of each rung.
 
 Each rung runs cases/chandra-24C.yaml with surface tension and wetting on to ``END_TIME`` after
-contact, at ``LADDER`` particles per diameter. Reported per rung: beta_max (contact diameter / D0)
-and its time, beta at the end (the recoil), liquid particles, steps and wall time; and the relative
+contact, at ``LADDER`` particles per diameter. Reported per rung: beta_max (the main body's contact
+diameter / D0, ``beta_body``, as the Basilisk reference measures the main body; the all-wetted maximum
+beside it) and its time, beta at the end (the recoil), liquid particles, steps and wall time; and the relative
 difference of beta_max from the Basilisk axisymmetric VOF reference (validation-data/basilisk,
 256 cells/D0, same fluid, 30 deg): the error-versus-run-time table and plot. The reference has air
 around the drop and dropwall has none; that, the numerical contact-line slip of both codes and the
@@ -48,9 +49,9 @@ def planar_comparison(rung, end_time):
     run is a liquid cylinder hitting the wall, so its 'beta' is a sheet width, not a drop diameter."""
     summary, _ = impact(rung["particles_per_diameter"], end_time, ["numerics.dimension=2",
                                                                    f"numerics.domain_radius={PLANAR_DOMAIN_RADIUS}"])
-    return {"particles_per_diameter": rung["particles_per_diameter"], "beta_max_2d": summary["beta_max"],
-            "t_beta_max_2d_s": summary["t_beta_max_s"], "beta_max_3d": rung["beta_max"],
-            "beta_max_2d_over_3d": summary["beta_max"] / rung["beta_max"], "wall_time_2d_s": summary["wall_time_s"],
+    return {"particles_per_diameter": rung["particles_per_diameter"], "beta_max_2d": summary["beta_body_max"],
+            "t_beta_max_2d_s": summary["t_beta_body_max_s"], "beta_max_3d": rung["beta_max"],
+            "beta_max_2d_over_3d": summary["beta_body_max"] / rung["beta_max"], "wall_time_2d_s": summary["wall_time_s"],
             "wall_time_3d_s": rung["wall_time_s"]}
 
 
@@ -62,11 +63,11 @@ def run(quick=False):
         summary, frame = impact(ppd, end_time)
         frames[ppd] = frame
         rungs.append({"particles_per_diameter": ppd, "particles": summary["particles"], "steps": summary["steps"],
-                      "wall_time_s": summary["wall_time_s"], "beta_max": summary["beta_max"],
-                      "t_beta_max_s": summary["t_beta_max_s"], "beta_end": float(frame["beta"].iloc[-1]),
-                      "regime": summary["regime"],
-                      "beta_max_rel_diff_vs_basilisk": (summary["beta_max"] - BASILISK_BETA_MAX) / BASILISK_BETA_MAX,
-                      "beta_t": {"t_s": frame["t_s"].tolist(), "beta": frame["beta"].tolist()}})
+                      "wall_time_s": summary["wall_time_s"], "beta_max": summary["beta_body_max"],
+                      "t_beta_max_s": summary["t_beta_body_max_s"], "beta_end": float(frame["beta_body"].iloc[-1]),
+                      "beta_all_max": summary["beta_max"], "regime": summary["regime"],
+                      "beta_max_rel_diff_vs_basilisk": (summary["beta_body_max"] - BASILISK_BETA_MAX) / BASILISK_BETA_MAX,
+                      "beta_t": {"t_s": frame["t_s"].tolist(), "beta": frame["beta_body"].tolist()}})
     basilisk = pd.read_csv(REFERENCE / "basilisk" / "heptane.csv")
     finest = rungs[-1]
     planar = planar_comparison(finest, end_time)
@@ -87,7 +88,8 @@ def run(quick=False):
             ax2.set_xlabel("wall time (s, 2 cores)")
             ax2.set_ylabel("|beta_max - Basilisk| / Basilisk")
 
-    return finish("impact-chandra-24C", quick, "beta_max (contact diameter / D0), finest rung", finest["beta_max"],
+    return finish("impact-chandra-24C", quick, "beta_max (main body's contact diameter / D0), finest rung",
+                  finest["beta_max"],
                   BASILISK_BETA_MAX, abs(finest["beta_max_rel_diff_vs_basilisk"]), "relative", None,
                   "none set for the ladder: it reports the change of beta_max with resolution and its cost",
                   finest["particles"], finest["steps"], finest["wall_time_s"],
