@@ -205,13 +205,14 @@ def contact_line_particles(x, normal, wall_gap, wall_dir, ff_start, ff, box, prm
 def _contact_ghosts(prm, xa, xb, nb_unit, gap, e, n0, n1, n2, s0, s1, s2, u0, u1, u2, phi, mat, rhs):
     """Add the ghost points of contact-line particle b (position ``xb``, inward unit normal ``nb_unit``,
     height ``gap`` above the wall of unit normal ``e``) to the fit of particle a: points on the straight
-    continuation of the surface into the wall at the static contact angle. Returns the number added
+    continuation of the surface into the wall at the static contact angle (b is on the contact line,
+    :func:`contact_line_particles`, so its normal is tilted from the wall's). Returns the number added
     (a fit needs as many real points as it has unknowns, plus one, ghosts included)."""
     h = prm.h
     dim = prm.dim
-    o0, o1, o2, omag = _outward_along_wall(nb_unit[0], nb_unit[1], nb_unit[2], e)
-    if omag < CONTACT_MIN_TILT or prm.sin_theta < 1e-6:
+    if prm.sin_theta < 1e-6:
         return 0
+    o0, o1, o2, _ = _outward_along_wall(nb_unit[0], nb_unit[1], nb_unit[2], e)
     t0 = prm.cos_theta * o0 - prm.sin_theta * e[0]
     t1 = prm.cos_theta * o1 - prm.sin_theta * e[1]
     t2 = prm.cos_theta * o2 - prm.sin_theta * e[2]
