@@ -8,9 +8,21 @@ Lind et al. 2012):
 (C = 4 corresponds to CFL Ma (2h)^2 in Sun et al.). Near a free surface only the tangential part is
 applied (Lind et al. 2012, J. Comput. Phys. 231:1499, Sec. 3.3): a particle whose kernel sum
 sum_b V_b W_ab (walls included) is below ``NEAR_SURFACE_KERNEL_SUM`` has the component along the local
-surface normal removed, so the surface is not pushed outward; a particle on the surface itself (kernel
-sum below ``SURFACE_KERNEL_SUM``) is not shifted (Sun et al. 2017, Sec. 3.2). The step is capped at
-``MAX_SHIFT_OVER_DX`` dx.
+surface normal removed, so the surface is not pushed outward; a particle on the surface itself is not
+shifted (Sun et al. 2017, Sec. 3.2): its kernel sum is below ``SURFACE_KERNEL_SUM``.
+
+Where a surface meets a wall the wall fills the kernel support, and the kernel sum of a surface
+particle there reads as near the surface or as interior (0.93 at the contact line of a sessile drop
+at 120 deg). Its shift then moved it into the thin corner between the liquid and the wall: a drift
+that spreads the contact line. The 120 deg drop settled 1.5 % wide, and once round-off broke its
+symmetry it began to slide to and fro, its base widening to +12 % (the ensemble mean was 5.6 % wide).
+So a particle of the surface layer of surface_tension.py (h |sum_b V_b grad_a W_ab| >=
+SURFACE_NORMAL_MIN, walls included) with walls in reach is not shifted if that gradient is tilted from
+the walls' own share of it by more than acos(``WALL_SURFACE_COS``) = 37 deg, i.e. where its surface
+meets the wall at an angle. A film's surface parallel to the wall (the lamella of an impact) keeps
+its tangential shift, which moves liquid along the film, not into a corner: with that film left
+unshifted too, the n-heptane impact of ``impact-basilisk`` spread to beta_max 4.28 (+5.4 %; +0.7 %
+with it). The step is capped at ``MAX_SHIFT_OVER_DX`` dx.
 
 With gas particles (prm.multiphase) each particle is shifted by its own phase and the walls only
 (the multi-phase shifting of Mokos, Rogers & Stansby 2017, J. Hydraul. Res. 55:143): the liquid-gas
@@ -23,12 +35,14 @@ from numba import njit, prange
 
 from .kernels import kernel_dwdq, kernel_value
 from .neighbours import separation
+from .surface_tension import SURFACE_NORMAL_MIN
 
 NEAR_SURFACE_KERNEL_SUM = 0.9
 SURFACE_KERNEL_SUM = 0.75
 ANTI_CLUMP_R = 0.2
 ANTI_CLUMP_N = 4
 MAX_SHIFT_OVER_DX = 0.05
+WALL_SURFACE_COS = 0.8   # |cos| of the tilt between a surface particle's colour gradient and the walls' share
 
 
 @njit(cache=True, inline="always")
@@ -47,6 +61,17 @@ def _accumulate(prm, w_dx, vol, d0, d1, d2, grad, ksum):
     grad[4] += fab * d1
     grad[5] += fab * d2
     return ksum + vol * wab
+
+
+@njit(cache=True, inline="always")
+def _surface_meets_wall(prm, grad, w0, w1, w2):
+    """True for a surface-layer particle (h |grad[3:6]| >= SURFACE_NORMAL_MIN) whose concentration gradient
+    grad[3:6] is tilted by more than acos(WALL_SURFACE_COS) from (w0, w1, w2), the walls' share of it."""
+    g2 = grad[3] * grad[3] + grad[4] * grad[4] + grad[5] * grad[5]
+    w2_sum = w0 * w0 + w1 * w1 + w2 * w2
+    if w2_sum == 0.0 or g2 * prm.h * prm.h < SURFACE_NORMAL_MIN ** 2:
+        return False
+    return abs(grad[3] * w0 + grad[4] * w1 + grad[5] * w2) < WALL_SURFACE_COS * math.sqrt(g2 * w2_sum)
 
 
 @njit(parallel=True, cache=True)
@@ -74,11 +99,14 @@ def shift_positions(x, m, rho, phase, xw, mw, rhow, ff_start, ff, fw_start, fw, 
             d0, d1, d2 = separation(xa, x, b, box, dim)
             if 0.0 < d0 * d0 + d1 * d1 + d2 * d2 < reach2:
                 ksum = _accumulate(prm, w_dx, m[b] / rho[b], d0, d1, d2, grad, ksum)
+        fluid0, fluid1, fluid2 = grad[3], grad[4], grad[5]
         for k in range(fw_start[a], fw_start[a + 1]):
             b = fw[k]
             d0, d1, d2 = separation(xa, xw, b, box, dim)
             if 0.0 < d0 * d0 + d1 * d1 + d2 * d2 < reach2:
                 ksum = _accumulate(prm, w_dx, mw[b] / rhow[b], d0, d1, d2, grad, ksum)
+        if _surface_meets_wall(prm, grad, grad[3] - fluid0, grad[4] - fluid1, grad[5] - fluid2):
+            continue
         if ksum < SURFACE_KERNEL_SUM:
             continue
         if ksum < NEAR_SURFACE_KERNEL_SUM:

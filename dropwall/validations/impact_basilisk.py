@@ -26,8 +26,9 @@ TOLERANCE = 0.05
 PARTICLES_PER_DIAMETER = 24
 QUICK_PARTICLES_PER_DIAMETER = 10
 CASES_RUN = (
-    {"name": "n-heptane", "reference": "heptane.csv", "end_time": "8 ms", "overrides": ()},
-    {"name": "water", "reference": "water.csv", "end_time": "8 ms",
+    {"name": "n-heptane", "reference": "heptane.csv", "end_time": "8 ms", "domain_radius": 6, "overrides": ()},
+    # the water impact's splash droplets fly past 6 D0 before 8 ms (a run stopped so at 6.4 ms)
+    {"name": "water", "reference": "water.csv", "end_time": "8 ms", "domain_radius": 8,
      "overrides": ("drop.fluid=water", "drop.diameter=2.5 mm", "drop.velocity=2.0 m/s", "wall.contact_angle=90 deg")},
 )
 
@@ -50,7 +51,8 @@ def run(quick=False):
     for spec in CASES_RUN:
         case = load_case(CASES / "chandra-24C.yaml", [*spec["overrides"], f"numerics.particles_per_diameter={ppd}",
                                                       f"numerics.end_time={spec['end_time']}",
-                                                      "numerics.output_interval=1 ms", "numerics.domain_radius=6",
+                                                      "numerics.output_interval=1 ms",
+                                                      f"numerics.domain_radius={spec['domain_radius']}",
                                                       f"name={spec['name']}"])
         with tempfile.TemporaryDirectory() as tmp:
             summary = run_case(case, tmp, progress=False)
