@@ -11,10 +11,10 @@ from dropwall.sph.state import ParticleState
 from dropwall.sph.surface_tension import SURFACE_NORMAL_MIN
 
 
-def _shift_on_wall(x, seed_jitter=0.1, seed=3):
+def _shift_on_wall(x, jitter=0.1, seed=3):
     """(positions, shift, surface-layer mask, kernel sum with walls) for liquid ``x`` jittered by up to
-    ``seed_jitter`` dx on a flat wall (dx = 1), one shifting pass at |u|max = 1, dt = 0.01."""
-    x = x + np.random.default_rng(seed).uniform(-seed_jitter, seed_jitter, x.shape)
+    ``jitter`` dx on a flat wall (dx = 1), one shifting pass at |u|max = 1, dt = 0.01."""
+    x = x + np.random.default_rng(seed).uniform(-jitter, jitter, x.shape)
     wall = flat_wall(x[:, 0].max() + 4.0, 1.0, 2, 3)
     n = len(x)
     prm = make_params(2, "wendland_c2", 1.0, 1.3, 1.0, 1.0, shift=4.0, sigma=1.0, contact_angle=90.0)

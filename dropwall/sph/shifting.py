@@ -12,7 +12,7 @@ surface normal removed, so the surface is not pushed outward; a particle on the 
 shifted (Sun et al. 2017, Sec. 3.2): its kernel sum is below ``SURFACE_KERNEL_SUM``.
 
 Where a surface meets a wall the wall fills the kernel support, and the kernel sum of a surface
-particle there reads as near the surface or as interior (0.93 at the contact line of a sessile drop
+particle there reads as near the surface or as interior (0.88-0.93 at the contact line of a sessile drop
 at 120 deg). Its shift then moved it into the thin corner between the liquid and the wall: a drift
 that spreads the contact line. The 120 deg drop settled 1.5 % wide, and once round-off broke its
 symmetry it began to slide to and fro, its base widening to +12 % (the ensemble mean was 5.6 % wide).
