@@ -56,7 +56,7 @@ def test_impact_quick_spreads_like_the_reference_in_the_inertial_phase():
     at = min(zip(t, beta), key=lambda tb: abs(tb[0] - 0.5e-3))
     assert at[1] == pytest.approx(np.interp(at[0] * 1e3, basilisk["t_ms"], basilisk["beta_contact"]), rel=0.25)
     # at 10 per D0 the lamella is a fifth of a spacing thick by 3 ms, so beta_max says little here
-    # (the ladder in validation/results/impact-chandra-24C.json has it within 5 % of Basilisk from 16 per D0 on)
+    # (the ladder in validation/results/impact-chandra-24C.json has it within about 5 % of Basilisk from 16 per D0 on)
     assert rung["beta_max"] > 2.0
     assert result["planar_2d"]["beta_max_2d_over_3d"] > 1.0      # a planar sheet spreads further
 

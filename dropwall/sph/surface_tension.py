@@ -53,7 +53,8 @@ f = sigma kappa n (force per volume, n = grad c), applied to the particles of th
   normal). Without the "liquid ends" condition every particle of a film one or two spacings thick is
   within the height and gets ghosts: on the default impact's lamella at 8 ms 1,851 particles did (634
   with it, the rims of the lamella and of its holes), and the lamella kept spreading after Basilisk's
-  plateau (beta_max 4.89 against 4.07 at 20 per D0; 3.84 with it, then receding as Basilisk does).
+  plateau (beta_max 4.89 against 4.07 at 20 per D0; 3.84 with it, then receding as Basilisk does;
+  4.28 since shifting.py leaves a surface meeting the wall unshifted).
   An actual angle
   larger than theta then reads as a concave kink and pulls the contact line outward, a smaller one
   as a convex kink and pulls it back: the contact-angle boundary condition of VOF codes (the normal
