@@ -101,7 +101,8 @@ def run_case(case, out_dir, resume=False, progress=None):
         _check_liquid_reach(scene, state, liquid)
         row = {"t_s": t_rel, "step": state.step,
                **impact_diagnostics(state.x[liquid], state.v[liquid], state.m[liquid], scene.dx, scene.diameter),
-               "max_density_deviation": float(np.max(np.abs(state.rho[liquid] / scene.prm.rho0 - 1.0)))}
+               "max_density_deviation": float(np.max(np.abs(state.rho[liquid] / scene.prm.rho0 - 1.0))),
+               "max_speed_m_s": float(np.sqrt(np.max(np.einsum("ij,ij->i", state.v[liquid], state.v[liquid]))))}
         if scene.prm.multiphase:
             row["max_gas_density_deviation"] = float(np.max(np.abs(state.rho[~liquid] / scene.prm.rho0_gas - 1.0)))
         rows.append(row)
@@ -198,6 +199,7 @@ def _summarise(case, scene, rows, state, integ, status, failure, wall_time_s, st
         "dt_limit_counts": dict(integ.limit_counts), "sound_speed_m_s": scene.prm.c0,
         "phase_seconds": dict(integ.times.seconds),
         "max_density_deviation": max(r["max_density_deviation"] for r in rows),
+        "max_mach": max(r.get("max_speed_m_s", 0.0) for r in rows) / scene.prm.c0,
         "ambient_gas": scene.prm.multiphase, "gas_particles": int(state.n_fluid - state.liquid().sum()),
         "max_gas_density_deviation": max((r.get("max_gas_density_deviation", 0.0) for r in rows), default=0.0),
         "liquid": {k: getattr(scene.liquid, k) for k in ("T_K", "p_Pa", "rho", "mu", "sigma")},

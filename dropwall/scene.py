@@ -73,13 +73,26 @@ def liquid_from_tables(tables, T):
                        T_sat=tables.T_sat_K)
 
 
+CONTACT_JET_RATIO = 3.0  # fastest liquid at first contact / impact speed (measured at 24 per D0, below)
+
+
 def reference_speed(u0, g, d0, sigma, rho, dim):
-    """The speed (m/s) the numerical sound speed is a multiple of: the largest of the impact speed with
-    the fall over one diameter, sqrt(u0^2 + 2 g D0), and the capillary speed sqrt(sigma kappa / rho) of
-    the drop (kappa = 2 (d - 1) / D0): with c0 = 10 u_ref neither the dynamic pressure rho u0^2 nor the
-    Laplace pressure sigma kappa compresses the liquid by more than about 1 %."""
+    """The speed (m/s) the numerical sound speed is a multiple of: the fastest liquid an impact makes, or
+    the capillary speed sqrt(sigma kappa / rho) of the drop (kappa = 2 (d - 1) / D0) if that is larger.
+
+    The fastest liquid is not the drop but the jet squeezed out along the wall at first contact: the
+    wetted radius grows as sqrt(3 R U t) (the Wagner-theory contact radius of Riboux & Gordillo 2014,
+    Phys. Rev. Lett. 113:024507), so the contact line starts out faster than the drop. Resolved at 24 per D0 its
+    fastest particles run at 2.45 U (water, 2.5 mm, 2 m/s) and 3.0 U (n-heptane, 1.5 mm, 0.93 m/s), so
+    u_ref = CONTACT_JET_RATIO sqrt(u0^2 + 2 g D0) with the fall over one diameter. DESIGN.md's rule
+    c0 >= 10 x the largest expected speed then keeps that jet at Mach 0.1 or less. With 10 x the impact
+    speed instead, the jet ran at Mach 0.25: the contact compressed the liquid by 6 %, the ring of
+    first-contact particles sank into the wall layer and lifted the lamella's tip off the wall, and the
+    water impact of ``impact-basilisk`` spread to beta_max 4.95 against Basilisk's 3.90 (4.46 at 20 x,
+    4.03 at 30 x; the same 30 x time step at 10 x the speed gave 4.41 at 2 ms against 3.58: the sound
+    speed, not the step, decides it)."""
     capillary = math.sqrt(sigma * 2.0 * (dim - 1) / (d0 * rho)) if sigma > 0.0 else 0.0
-    return max(math.sqrt(u0 * u0 + 2.0 * g * d0), capillary)
+    return max(CONTACT_JET_RATIO * math.sqrt(u0 * u0 + 2.0 * g * d0), capillary)
 
 
 def ambient_gas(tables, T, drop_x, dx, n_side, height, layers):

@@ -102,17 +102,32 @@ def test_progress_bar_only_on_a_terminal(small_2d_case, tmp_path, capsys):
     assert "0.400/0.400 ms [" in capsys.readouterr().err
 
 
+def test_first_contact_jet_stays_below_a_tenth_of_the_sound_speed(small_2d_case, tmp_path):
+    """DESIGN.md's weak-compressibility rule, c0 >= 10 x the largest speed, measured through contact: the
+    jet squeezed out along the wall is the fastest liquid (2.3 U0 here; scene.reference_speed sets c0 for
+    3 U0), so its Mach number stays at or below 0.1. Under the old rule (c0 = 10 U0) this run read about
+    0.22 and the contact compressed the liquid by 6-8 %; the acoustic bound of a flat face meeting the
+    wall at once, U0 / c0, caps the compression (1/30 here)."""
+    summary = run_case(small_2d_case, tmp_path, progress=False)
+    speed = small_2d_case.drop.velocity
+    assert summary["max_mach"] <= 0.1
+    assert summary["max_mach"] * summary["sound_speed_m_s"] > 1.5 * speed      # the jet did form
+    assert summary["max_density_deviation"] < speed / summary["sound_speed_m_s"]
+
+
 def test_impact_in_ambient_gas_stays_weakly_compressible_and_resumes(small_2d_case, tmp_path, monkeypatch):
     """The 2-D impact with gas particles (n-heptane/air, density ratio 576) runs through contact. Away
-    from contact both phases stay within the ~1 % compression c0 = 10 u_ref is chosen for; the contact
-    transient peaks at 7.6 % in the liquid of the free-surface default case (3-D, 20 per D0) and at 8 %
-    with gas here, so the liquid bound is twice the free-surface peak; the gas peaks at 1.2 %. The phases
+    from contact both phases stay within the ~1 % compression the sound speed is chosen for
+    (scene.reference_speed). Through contact both stay under the acoustic bound U0 / c0 of a flat face
+    meeting the wall at once (1/30); the gas, as stiff as the liquid (phases.py), is compressed no
+    more than the liquid. Measured: liquid 1.4 %, gas 0.1 % (8 % and 1.2 % when c0 was 10 U0). The phases
     keep their particles, and a killed run resumes to the same result (the checkpoint carries phases)."""
     case = copy.deepcopy(small_2d_case)
     case.physics.ambient_gas, case.numerics.gas_height, case.numerics.domain_radius = True, 1.5, 2.0
     reference = run_case(case, tmp_path / "whole", progress=False)
     assert reference["status"] == "completed" and reference["ambient_gas"]
-    assert reference["max_density_deviation"] < 0.15 and reference["max_gas_density_deviation"] < 0.05
+    bound = case.drop.velocity / reference["sound_speed_m_s"]
+    assert reference["max_density_deviation"] < bound and reference["max_gas_density_deviation"] < bound
     frame = pd.read_csv(tmp_path / "whole" / "timeseries.csv")
     assert frame["liquid_mass_kg"].nunique() == 1 and reference["beta_max"] > 1.5
     resumed = killed_and_resumed(case, tmp_path / "killed", monkeypatch)
@@ -128,7 +143,8 @@ def test_impact_with_the_corrected_pressure_force_stays_weakly_compressible(smal
     case = copy.deepcopy(small_2d_case)
     case.numerics.pressure_correction = True
     corrected = run_case(case, tmp_path / "corrected", progress=False)
-    assert corrected["status"] == "completed" and corrected["max_density_deviation"] < 0.15
+    assert corrected["status"] == "completed"
+    assert corrected["max_density_deviation"] < case.drop.velocity / corrected["sound_speed_m_s"]
     frame = pd.read_csv(tmp_path / "corrected" / "timeseries.csv")
     assert frame["liquid_mass_kg"].nunique() == 1
     assert corrected["beta_max"] == pytest.approx(plain["beta_max"], rel=0.05)
@@ -136,9 +152,11 @@ def test_impact_with_the_corrected_pressure_force_stays_weakly_compressible(smal
 
 def test_liquid_at_the_periodic_edge_of_the_gas_box_stops_the_run(small_2d_case, tmp_path):
     """With gas particles the sides are periodic: liquid spreading to the edge would meet its image, so
-    the run stops with a diagnosis that names the key to raise."""
+    the run stops with a diagnosis that names the key to raise. In the narrowest box allowed (1 D0 each
+    side) the 2-D sheet reaches the edge between 0.4 and 0.8 ms after contact."""
     case = copy.deepcopy(small_2d_case)
     case.physics.ambient_gas, case.numerics.gas_height, case.numerics.domain_radius = True, 1.5, 1.0
+    case.numerics.end_time = 0.8e-3
     with pytest.raises(SimulationUnstable, match="liquid reached the edge of the gas box.*numerics.domain_radius"):
         run_case(case, tmp_path, progress=False)
     summary = json.loads((tmp_path / "summary.json").read_text())
