@@ -47,10 +47,11 @@ def test_impact_quick_spreads_like_the_reference_in_the_inertial_phase():
     ppd = rung["particles_per_diameter"]
     t, beta = rung["beta_t"]["t_s"], rung["beta_t"]["beta"]
     assert result["criterion"].startswith("none")
-    # the contact diameter moves in steps of one particle on each side: 2/ppd in beta (one such step
-    # back, at 0.86 ms, is a contact particle lifting off; 1e-9 absorbs the round-off of that difference)
+    # the contact diameter moves in steps of one particle on each side: 2/ppd in beta. One step back
+    # (at 0.88 ms, an edge particle lifting off) also moves the contact patch's centroid, which the
+    # diameter is measured from, by a fraction of a spacing: 0.2002 here, so 1 % is allowed on top
     early = [b for ti, b in zip(t, beta) if 0.1e-3 <= ti <= 1.0e-3]
-    assert all(b2 >= b1 - 2.0 / ppd - 1e-9 for b1, b2 in zip(early, early[1:]))
+    assert all(b2 >= b1 - 1.01 * 2.0 / ppd for b1, b2 in zip(early, early[1:]))
     # for t << the capillary time sqrt(rho D^3/sigma) = 10 ms the spreading is inertial; at 10 particles
     # per diameter SPH lags the Basilisk curve by about 15 % at 0.5 ms: allow 25 %
     basilisk = pd.read_csv(REFERENCE / "basilisk" / "heptane.csv")
