@@ -82,8 +82,8 @@ def reference_speed(u0, g, d0, sigma, rho, dim):
 
     The fastest liquid is not the drop but the jet squeezed out along the wall at first contact: the
     wetted radius grows as sqrt(3 R U t) (the Wagner-theory contact radius of Riboux & Gordillo 2014,
-    Phys. Rev. Lett. 113:024507), so the contact line starts out faster than the drop. Resolved at 24 per D0 its
-    fastest particles run at 2.45 U (water, 2.5 mm, 2 m/s) and 3.0 U (n-heptane, 1.5 mm, 0.93 m/s), so
+    Phys. Rev. Lett. 113:024507), so the contact line starts out faster than the drop. At 24 per D0
+    its fastest particles run at 2.45 U (water, 2.5 mm, 2 m/s) and 3.0 U (n-heptane, 1.5 mm, 0.93 m/s), so
     u_ref = CONTACT_JET_RATIO sqrt(u0^2 + 2 g D0) with the fall over one diameter. DESIGN.md's rule
     c0 >= 10 x the largest expected speed then keeps that jet at Mach 0.1 or less. With 10 x the impact
     speed instead, the jet ran at Mach 0.25: the contact compressed the liquid by 6 %, the ring of

@@ -105,9 +105,9 @@ def test_progress_bar_only_on_a_terminal(small_2d_case, tmp_path, capsys):
 def test_first_contact_jet_stays_below_a_tenth_of_the_sound_speed(small_2d_case, tmp_path):
     """DESIGN.md's weak-compressibility rule, c0 >= 10 x the largest speed, measured through contact: the
     jet squeezed out along the wall is the fastest liquid (2.3 U0 here; scene.reference_speed sets c0 for
-    3 U0), so its Mach number stays at or below 0.1. Under the old rule (c0 = 10 U0) this run read about
-    0.22 and the contact compressed the liquid by 6-8 %; the acoustic bound of a flat face meeting the
-    wall at once, U0 / c0, caps the compression (1/30 here)."""
+    3 U0), so its Mach number stays at or below 0.1; under the old rule (c0 = 10 U0) the same jet would
+    be at Mach 0.2 or more, and contact compressed the liquid by 6-8 %. The acoustic bound of a flat face
+    meeting the wall at once, U0 / c0, caps the compression (1/30 here)."""
     summary = run_case(small_2d_case, tmp_path, progress=False)
     speed = small_2d_case.drop.velocity
     assert summary["max_mach"] <= 0.1
