@@ -12,7 +12,7 @@ $(VENV)/.installed: pyproject.toml
 
 .PHONY: run test validate benchmark
 run: $(VENV)/.installed
-	$(VENV)/bin/dropwall run cases/chandra-24C.yaml --out runs/chandra-24C
+	$(VENV)/bin/dropwall run chandra-24C --out runs/chandra-24C
 
 test: $(VENV)/.installed
 	$(PY) -m pytest -q

@@ -1,5 +1,6 @@
-"""``dropwall bench NAME``: run one benchmark of the repository's benchmarks/ folder and write
-benchmarks/results/NAME.json (NAME-quick.json with ``quick``), stamped with the machine and versions."""
+"""``dropwall bench NAME``: run one benchmark of the ``dropwall.benchmarks`` package and write
+OUT/benchmarks/results/NAME.json (NAME-quick.json with ``quick``; OUT defaults to the current directory),
+stamped with the machine and versions."""
 import importlib
 import json
 import os
@@ -7,12 +8,11 @@ import platform
 import subprocess
 import sys
 import time
+from pathlib import Path
 
-from .paths import ROOT
 from .run import versions
 
-BENCHMARKS = ROOT / "benchmarks"
-RESULTS = BENCHMARKS / "results"
+RESULTS = Path("benchmarks") / "results"    # below the directory given as ``out`` to run_benchmark
 MODULES = {"pair-loop": "pair_loop", "impact-3d": "impact_3d", "elliptical-drop": "elliptical_drop",
            "property-lookup": "property_lookup", "ambient-gas": "ambient_gas"}
 PYSPH_BENCHMARKS = ("elliptical-drop",)
@@ -35,7 +35,7 @@ def find_pysph_python(given):
     return python
 
 
-def run_benchmark(name, threads, quick=False, vs=None, pysph_python=None):
+def run_benchmark(name, threads, quick=False, vs=None, pysph_python=None, out="."):
     """Run benchmark ``name`` with each thread count in ``threads``; returns (result, path written)."""
     if name not in MODULES:
         raise BenchError(f"benchmark {name!r}: allowed {', '.join(MODULES)}")
@@ -46,15 +46,15 @@ def run_benchmark(name, threads, quick=False, vs=None, pysph_python=None):
     options = {}
     if name in PYSPH_BENCHMARKS:
         options = {"vs": vs, "pysph_python": find_pysph_python(pysph_python) if vs else None}
-    sys.path.insert(0, str(BENCHMARKS))
-    module = importlib.import_module(MODULES[name])
+    module = importlib.import_module(f"dropwall.benchmarks.{MODULES[name]}")
     start = time.perf_counter()
     result = module.run(threads=tuple(threads), quick=quick, **options)
     result = {"benchmark": name, "quick": quick,
               "machine": {"cpu": platform.processor() or platform.machine(), "cores": os.cpu_count(),
                           "python": platform.python_version()},
               "versions": versions(), "benchmark_wall_time_s": time.perf_counter() - start, **result}
-    RESULTS.mkdir(parents=True, exist_ok=True)
-    path = RESULTS / (f"{name}-quick.json" if quick else f"{name}.json")
+    results = Path(out) / RESULTS
+    results.mkdir(parents=True, exist_ok=True)
+    path = results / (f"{name}-quick.json" if quick else f"{name}.json")
     path.write_text(json.dumps(result, indent=1, allow_nan=False) + "\n")
     return result, path

@@ -2,9 +2,11 @@
 import argparse
 import json
 import sys
+from pathlib import Path
 
 from .case import CaseError, load_case
 from .fluids import PropertyError
+from .paths import CASES, MissingPackageData, yaml_names
 from .run import ResumeError, run_case
 from .sph.state import SimulationUnstable
 from .units import UnitError, parse_quantity
@@ -17,7 +19,7 @@ def _parser():
     parser = argparse.ArgumentParser(prog="dropwall", description="SPH simulation of drops hitting walls.")
     sub = parser.add_subparsers(dest="command", required=True)
     run = sub.add_parser("run", help="run a case file")
-    run.add_argument("case", help="YAML case file")
+    run.add_argument("case", help="YAML case file, or the name of a case shipped with dropwall (e.g. chandra-24C)")
     run.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY.PATH=VALUE",
                      help="override a case key, e.g. --set wall.temperature=180degC (repeatable)")
     run.add_argument("--out", default=None, help="run directory (default runs/<case name>)")
@@ -26,6 +28,8 @@ def _parser():
     val.add_argument("name", nargs="?", help="validation name (see --list)")
     val.add_argument("--list", action="store_true", help="list the validations")
     val.add_argument("--quick", action="store_true", help="reduced resolution (minutes, for a smoke check)")
+    val.add_argument("--out", default=".", metavar="DIR",
+                     help="write DIR/validation/results/NAME.json and .png (default: the current directory)")
     fl = sub.add_parser("fluid", help="print a liquid's property table and plot its curves")
     fl.add_argument("name", help="liquid card name, e.g. n-heptane")
     fl.add_argument("--pressure", default="1 atm", help="ambient pressure with a unit, e.g. '5 bar' (default 1 atm)")
@@ -40,6 +44,8 @@ def _parser():
     be.add_argument("--vs", default=None, metavar="CODE", help="run the peer code side by side (pysph)")
     be.add_argument("--pysph-python", default=None, metavar="PATH", help="the Python that has PySPH")
     be.add_argument("--quick", action="store_true", help="small sizes, one repeat (a smoke check)")
+    be.add_argument("--out", default=".", metavar="DIR",
+                    help="write DIR/benchmarks/results/NAME.json (default: the current directory)")
     return parser
 
 
@@ -71,19 +77,31 @@ def _bench(args):
     if bad:
         return _fail(f"--threads {bad[0]}: allowed 1 to {cores} (numba's thread pool on this machine)", EXIT_INPUT)
     try:
-        _, path = run_benchmark(args.name, threads, quick=args.quick, vs=args.vs, pysph_python=args.pysph_python)
+        _, path = run_benchmark(args.name, threads, quick=args.quick, vs=args.vs, pysph_python=args.pysph_python,
+                                out=args.out)
     except BenchError as err:
         return _fail(str(err), EXIT_INPUT)
     print(f"written {path}")
     return 0
 
 
+def _case_file(text):
+    """The case file ``text`` names: a path to a YAML file, else the name of a case shipped with dropwall."""
+    if Path(text).is_file():
+        return Path(text)
+    shipped = yaml_names(CASES)
+    if text.removesuffix(".yaml") in shipped:
+        return CASES / f"{text.removesuffix('.yaml')}.yaml"
+    where = f"shipped cases: {', '.join(shipped)}" if shipped else f"no shipped cases found in {CASES}"
+    raise CaseError(f"case file not found: {text} (nor is it the name of a case shipped with dropwall; {where})")
+
+
 def _run(args):
     try:
-        case = load_case(args.case, args.overrides)
+        case = load_case(_case_file(args.case), args.overrides)
         out = args.out or f"runs/{case.name}"
         summary = run_case(case, out, resume=args.resume)
-    except (CaseError, PropertyError, ResumeError) as err:
+    except (CaseError, PropertyError, ResumeError, MissingPackageData) as err:
         return _fail(str(err), EXIT_INPUT)
     except SimulationUnstable as err:
         return _fail(f"{err}\nthe last good state is in {out}/last_good.vtu and the last checkpoint in "
@@ -104,7 +122,7 @@ def _validate(args):
         return 0
     if args.name not in REGISTRY:
         return _fail(f"validate {args.name!r}: unknown; allowed: {', '.join(REGISTRY)}", EXIT_INPUT)
-    result = REGISTRY[args.name].run(quick=args.quick)
+    result = REGISTRY[args.name].run(quick=args.quick, out=args.out)
     print(json.dumps({k: result[k] for k in ("name", "metric", "value", "reference", "error", "error_kind",
                                              "passed", "wall_time_s")}, indent=2))
     return 1 if result["passed"] is False else 0    # None: no criterion set for this validation yet
@@ -119,7 +137,7 @@ def _fluid(args):
                      f"triple-point and critical pressures of {args.name}, e.g. '5 bar'", EXIT_INPUT)
     try:
         report = fluid_report(args.name, args.gas, pressure)
-    except PropertyError as err:
+    except (PropertyError, MissingPackageData) as err:
         return _fail(f"fluid {args.name} at --pressure {args.pressure!r}: {err}", EXIT_INPUT)
     plot = write_plot(report, args.out or f"fluid-{args.name}.png")
     if args.json:

@@ -1,8 +1,8 @@
 """Fluid-property layer: liquid-drop and ambient-gas properties from fluid cards.
 
-A card (``properties/fluids/<name>.yaml`` for liquids, ``properties/gases/<name>.yaml``
-for ambient gases) names a CoolProp fluid and records, per quantity, which CoolProp
-model supplies it.  Loading a card checks those records against the CoolProp build
+A card (``properties/fluids/<name>.yaml`` for liquids, ``properties/gases/<name>.yaml`` for
+ambient gases: package data of dropwall, see paths.py) names a CoolProp fluid and records, per
+quantity, which CoolProp model supplies it.  Loading a card checks those records against the CoolProp build
 in use, so a card never claims a source that is not the one evaluated.
 
 Properties are evaluated with CoolProp's Helmholtz-energy backend (HEOS):
@@ -30,15 +30,15 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, fields
 from functools import lru_cache
-from pathlib import Path
 
 import numpy as np
 import yaml
 
 from . import table_cache
-from .paths import PROPERTIES as PROPERTIES_DIR
-FLUID_CARDS = PROPERTIES_DIR / "fluids"
-GAS_CARDS = PROPERTIES_DIR / "gases"
+from .paths import PROPERTIES, card_names
+
+FLUID_CARDS = PROPERTIES / "fluids"
+GAS_CARDS = PROPERTIES / "gases"
 
 # CoolProp model that supplies each quantity; its references are CoolProp's
 # "BibTeX-<model>" entries (plus "BibTeX-CP0", the ideal-gas part, for the EOS).
@@ -310,13 +310,13 @@ class Gas(_Card):
 
 
 def available_fluids() -> list[str]:
-    """Names of the liquid cards in properties/fluids."""
-    return _card_names(FLUID_CARDS)
+    """Names of the liquid cards (``FLUID_CARDS``)."""
+    return card_names(FLUID_CARDS, "fluid")
 
 
 def available_gases() -> list[str]:
-    """Names of the gas cards in properties/gases."""
-    return _card_names(GAS_CARDS)
+    """Names of the gas cards (``GAS_CARDS``)."""
+    return card_names(GAS_CARDS, "gas")
 
 
 def load_fluid(name: str) -> Fluid:
@@ -330,13 +330,13 @@ def load_gas(name: str) -> Gas:
     return _load_card(Gas, GAS_CARDS, name, _card_bytes(GAS_CARDS, name))
 
 
-def _card_bytes(directory: Path, name: str) -> bytes:
+def _card_bytes(directory, name: str) -> bytes:
     path = directory / f"{name}.yaml"
     return path.read_bytes() if path.is_file() else b""
 
 
 @lru_cache(maxsize=None)
-def _load_card(kind, directory: Path, name: str, card_bytes: bytes):
+def _load_card(kind, directory, name: str, card_bytes: bytes):
     def build():
         if kind is Fluid:
             card = _read_card(directory, "fluid", name, _quantities(LiquidState))
@@ -398,15 +398,11 @@ def _quantities(state_class) -> list[str]:
     return [f.name for f in fields(state_class) if f.name not in ("T_K", "p_Pa")]
 
 
-def _card_names(directory: Path) -> list[str]:
-    return sorted(path.stem for path in directory.glob("*.yaml"))
-
-
-def _read_card(directory: Path, kind: str, name: str, quantities: list[str]) -> dict:
+def _read_card(directory, kind: str, name: str, quantities: list[str]) -> dict:
     """Parse and validate the ``kind`` ("fluid" or "gas") card ``name``; returns the _Card fields."""
-    names = _card_names(directory)
+    names = card_names(directory, kind)
     if name not in names:
-        raise PropertyError(f"unknown {kind} {name!r}; available {kind} cards: {', '.join(names) or 'none'}")
+        raise PropertyError(f"unknown {kind} {name!r}; available {kind} cards: {', '.join(names)}")
     path = directory / f"{name}.yaml"
     try:
         data = yaml.safe_load(path.read_text(encoding="utf-8"))

@@ -1,9 +1,11 @@
-"""Wall material cards (properties/materials/*.yaml): density, heat capacity, conductivity at 300 K."""
+"""Wall material cards (the package's properties/materials/*.yaml): density, heat capacity, conductivity at 300 K."""
 from dataclasses import dataclass
 
 import yaml
 
-from .paths import PROPERTIES
+from .paths import PROPERTIES, card_names
+
+MATERIAL_CARDS = PROPERTIES / "materials"
 
 
 @dataclass(frozen=True)
@@ -15,9 +17,9 @@ class Material:
 
 
 def available_materials():
-    return sorted(p.stem for p in (PROPERTIES / "materials").glob("*.yaml"))
+    return card_names(MATERIAL_CARDS, "material")
 
 
 def load_material(name):
-    card = yaml.safe_load((PROPERTIES / "materials" / f"{name}.yaml").read_text())
+    card = yaml.safe_load((MATERIAL_CARDS / f"{name}.yaml").read_text(encoding="utf-8"))
     return Material(card["name"], float(card["density"]), float(card["heat_capacity"]), float(card["conductivity"]))

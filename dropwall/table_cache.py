@@ -2,7 +2,7 @@
 so that a repeated case starts without CoolProp, whose import alone takes 2 s and 70 MB.
 
 An entry is keyed by the request (fluid, gas, pressure, table options), the bytes of every card in
-properties/, the source of the modules that build the tables, and the CoolProp version: a changed card,
+the package's properties/, the source of the modules that build the tables, and the CoolProp version: a changed card,
 code or library is a miss, never a stale table. Entries are pickles written atomically under
 ``$DROPWALL_CACHE_DIR`` (default ``~/.cache/dropwall``), in ``property-tables/``;
 ``DROPWALL_CACHE_DIR=off`` turns the cache off. An unreadable entry is rebuilt.
@@ -14,7 +14,7 @@ import tempfile
 from importlib.metadata import version
 from pathlib import Path
 
-from .paths import PROPERTIES
+from .paths import PACKAGE, PROPERTIES
 
 CACHE_ENV = "DROPWALL_CACHE_DIR"
 _BUILDERS = ("property_tables.py", "fluids.py", "table_cache.py")
@@ -31,14 +31,22 @@ def cache_dir():
 def cache_key(*request):
     """Hex digest of the request, the cards, the builders' source and the CoolProp version."""
     digest = hashlib.sha256(repr(request).encode())
-    for path in sorted(PROPERTIES.rglob("*.yaml")):
-        digest.update(path.relative_to(PROPERTIES).as_posix().encode())
-        digest.update(path.read_bytes())
-    here = Path(__file__).resolve().parent
+    for name, card in _cards(PROPERTIES):
+        digest.update(name.encode())
+        digest.update(card)
     for name in _BUILDERS:
-        digest.update((here / name).read_bytes())
+        digest.update((PACKAGE / name).read_bytes())
     digest.update(version("CoolProp").encode())
     return digest.hexdigest()
+
+
+def _cards(directory, prefix=""):
+    """(path below PROPERTIES, bytes) of every YAML card under ``directory``, in path order."""
+    for entry in sorted(directory.iterdir(), key=lambda e: e.name):
+        if entry.is_dir():
+            yield from _cards(entry, f"{prefix}{entry.name}/")
+        elif entry.name.endswith(".yaml"):
+            yield prefix + entry.name, entry.read_bytes()
 
 
 def load(key):

@@ -1,7 +1,9 @@
 """`dropwall bench`: the entry point, its refusals, and the bare loop and elliptical drop at smoke size
 (timings are measured in benchmarks/, never asserted here)."""
+import importlib.util
 import json
 import py_compile
+from pathlib import Path
 
 import pytest
 
@@ -11,8 +13,9 @@ from dropwall.cli import main
 
 @pytest.fixture
 def results(tmp_path, monkeypatch):
-    monkeypatch.setattr(bench, "RESULTS", tmp_path)
-    return tmp_path
+    """Where a benchmark run without --out writes: under the current directory, here tmp_path."""
+    monkeypatch.chdir(tmp_path)
+    return tmp_path / "benchmarks" / "results"
 
 
 def test_pair_loop_counts_the_lattice_neighbours(results):
@@ -47,11 +50,19 @@ def test_bad_requests_exit_2_naming_the_field(args, message, capsys, results):
     assert message in capsys.readouterr().err
 
 
-@pytest.mark.parametrize("module", sorted(bench.MODULES.values()) + ["pysph_elliptical_drop", "tables"])
-def test_every_benchmark_script_compiles(module):
+def test_out_puts_the_results_under_the_directory_given(tmp_path, results):
+    assert main(["bench", "pair-loop", "--quick", "--threads", "1", "--out", str(tmp_path / "elsewhere")]) == 0
+    assert (tmp_path / "elsewhere" / "benchmarks" / "results" / "pair-loop-quick.json").is_file()
+    assert not results.exists()
+
+
+@pytest.mark.parametrize("script", [importlib.util.find_spec(f"dropwall.benchmarks.{module}").origin
+                                    for module in sorted(bench.MODULES.values()) + ["pysph_elliptical_drop"]]
+                         + [str(Path(__file__).parents[1] / "benchmarks" / "tables.py")], ids=lambda p: Path(p).stem)
+def test_every_benchmark_script_compiles(script):
     # most benchmarks run for minutes and are not run here: at least none may be broken Python
     # (py_compile raises on a syntax error and returns the path of the byte code it wrote)
-    assert py_compile.compile(str(bench.BENCHMARKS / f"{module}.py"), doraise=True)
+    assert py_compile.compile(script, doraise=True)
 
 
 def test_ambient_gas_benchmark_runs_both_variants(results):

@@ -1,7 +1,8 @@
-"""Named validations: each module has SUMMARY and ``run(quick=False) -> result dict``.
+"""Named validations: each module has SUMMARY and ``run(quick=False, out=".") -> result dict``.
 
-Results go to validation/results/NAME.json (+ NAME.png); the fields are documented in
-:func:`dropwall.validations.common.finish`.
+Results go to OUT/validation/results/NAME.json (+ NAME.png); the fields are documented in
+:func:`dropwall.validations.common.finish`. The references they compare with are package data
+(``reference/``).
 """
 from . import (beta_max_map, elliptical_drop, hydrostatic, impact_basilisk, impact_chandra, laplace, oscillation, poiseuille,
                sessile, sheet_retraction)

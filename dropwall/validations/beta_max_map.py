@@ -85,7 +85,7 @@ def impact(fluid, d_mm, u, theta, ppd):
         return run_case(case, tmp, progress=False)
 
 
-def run(quick=False):
+def run(quick=False, out="."):
     ppd = QUICK_PARTICLES_PER_DIAMETER if quick else PARTICLES_PER_DIAMETER
     points = []
     for fluid, d_mm, u, theta in (QUICK_POINTS if quick else POINTS):
@@ -124,4 +124,4 @@ def run(quick=False):
                   "relative", None, "none: both correlations carry 10-60 % uncertainty here; every point is reported",
                   int(frame["particles"].sum()), 0, float(frame["wall_time_s"].sum()),
                   extra={"points": points, "rms_rel_diff_laan": float(np.sqrt(np.mean(frame["rel_diff_laan"] ** 2)))},
-                  plot=plot)
+                  plot=plot, out=out)

@@ -2,13 +2,13 @@
 import json
 import time
 from contextlib import contextmanager
+from pathlib import Path
 
-from ..paths import VALIDATION
+from ..paths import REFERENCE
 from ..run import versions
 from ..sph.integrator import Integrator
 
-RESULTS = VALIDATION / "results"
-REFERENCE = VALIDATION / "reference"
+RESULTS = Path("validation") / "results"    # below the directory given as ``out`` to finish
 
 
 def advance(state, prm, t_end, every=None, callback=None, integrator=None, **integrator_options):
@@ -31,13 +31,15 @@ def advance(state, prm, t_end, every=None, callback=None, integrator=None, **int
 
 
 def finish(name, quick, metric, value, reference, error, error_kind, passed, criterion, particles, steps,
-           wall_time_s, extra=None, plot=None):
-    """Write validation/results/NAME[-quick].json and .png; return the result dict.
+           wall_time_s, extra=None, plot=None, out="."):
+    """Write OUT/validation/results/NAME[-quick].json and .png; return the result dict.
 
     ``error_kind``: 'relative' (a fraction) or 'absolute <unit>'. ``passed``: None where the issue
-    sets no criterion yet. ``plot(path)`` draws the figure.
+    sets no criterion yet. ``plot(path)`` draws the figure. ``out``: the directory the results go
+    under (default the current one: the repository root keeps the committed results).
     """
-    RESULTS.mkdir(parents=True, exist_ok=True)
+    results = Path(out) / RESULTS
+    results.mkdir(parents=True, exist_ok=True)
     stem = f"{name}-quick" if quick else name
     result = {"name": name, "quick": quick, "metric": metric, "value": value, "reference": reference,
               "error": error, "error_kind": error_kind, "criterion": criterion, "passed": passed,
@@ -45,9 +47,9 @@ def finish(name, quick, metric, value, reference, error, error_kind, passed, cri
               "particle_steps_per_s": particles * steps / wall_time_s if wall_time_s else None,
               **(extra or {}), "versions": versions()}
     if plot is not None:
-        plot(RESULTS / f"{stem}.png")
+        plot(results / f"{stem}.png")
         result["figure"] = f"{stem}.png"
-    (RESULTS / f"{stem}.json").write_text(json.dumps(result, indent=2))
+    (results / f"{stem}.json").write_text(json.dumps(result, indent=2))
     return result
 
 

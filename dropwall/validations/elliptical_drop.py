@@ -4,7 +4,7 @@ Set-up as in PySPH's ``examples/elliptical_drop.py`` so the two codes measure th
 particles on a square lattice of spacing 1/nx inside the unit circle (one exactly at (0, 1)),
 rho0 = 1, c0 = 1400 m/s, Tait gamma = 7, h = 1.3 dx, artificial viscosity alpha = 0.1, no gravity,
 no physical viscosity, u = -100 x, v = 100 y. b = the largest particle y at 7.6 ms. The exact
-curve is the RK4 solution of Monaghan's ODEs (validation/reference/monaghan1994_elliptical_drop_analytic.csv).
+curve is the RK4 solution of Monaghan's ODEs (reference/monaghan1994_elliptical_drop_analytic.csv).
 
 b alone does not say whether the drop keeps its shape, so the result also holds the other semi-axis,
 a = half the particles' x extent (the particles at (+-1, 0) are material points on the surface, as the
@@ -64,7 +64,7 @@ def outside_ellipse(x, a, b):
     return int(np.sum((x[:, 0] / a) ** 2 + (x[:, 1] / b) ** 2 > 1.0))
 
 
-def run(quick=False):
+def run(quick=False, out="."):
     nx = 40 if quick else 80
     b, b_exact, n, steps, wall, state = simulate(nx)
     err = abs(b - b_exact) / b_exact
@@ -92,4 +92,4 @@ def run(quick=False):
                   "relative", err <= TOLERANCE, f"relative error <= {TOLERANCE:g}", n, steps, wall,
                   extra={"nx": nx, "kernel": DEFAULT_KERNEL, "smoothing_ratio": 1.3, "a": a, "a_exact": a_exact,
                          "a_error": (a - a_exact) / a_exact, "particles_outside_exact_ellipse": outside},
-                  plot=plot)
+                  plot=plot, out=out)

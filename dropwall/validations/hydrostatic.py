@@ -80,7 +80,7 @@ def simulate(dim, layers_per_height):
             "history": {"t_s": t.tolist(), "p_bottom_Pa": p.tolist(), "p_reference_Pa": p_ref.tolist()}}
 
 
-def run(quick=False):
+def run(quick=False, out="."):
     cases = [simulate(2, 20 if quick else 40), simulate(3, 12 if quick else 30)]
     worst = max(cases, key=lambda c: c["rel_error"])
     passed = all(c["rel_error"] <= TOLERANCE and c["drift_rel"] <= DRIFT_TOLERANCE for c in cases)
@@ -106,4 +106,4 @@ def run(quick=False):
                   worst["p_bottom_Pa"], worst["p_reference_Pa"], worst["rel_error"], "relative", passed,
                   f"relative error <= {TOLERANCE:g} and drift <= {DRIFT_TOLERANCE:g} in 2-D and 3-D",
                   sum(c["particles"] for c in cases), sum(c["steps"] for c in cases),
-                  sum(c["wall_time_s"] for c in cases), extra={"cases": cases}, plot=plot)
+                  sum(c["wall_time_s"] for c in cases), extra={"cases": cases}, plot=plot, out=out)

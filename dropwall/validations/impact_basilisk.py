@@ -45,7 +45,7 @@ def compare(t_s, beta, ref):
     return float(np.max(beta)), beta_max_ref, t_peak_ms * 1e-3, float(np.sqrt(np.mean(diff ** 2))) / beta_max_ref
 
 
-def run(quick=False):
+def run(quick=False, out="."):
     ppd = QUICK_PARTICLES_PER_DIAMETER if quick else PARTICLES_PER_DIAMETER
     results, frames, refs = [], {}, {}
     for spec in CASES_RUN:
@@ -93,4 +93,4 @@ def run(quick=False):
                   worst, 0.0, worst, "relative", all(r["passed"] for r in results),
                   f"beta_max within {TOLERANCE:g} and spreading RMS <= {TOLERANCE:g} of beta_max_ref, both cases",
                   sum(r["particles"] for r in results), 0, sum(r["wall_time_s"] for r in results),
-                  extra={"cases": results}, plot=plot)
+                  extra={"cases": results}, plot=plot, out=out)

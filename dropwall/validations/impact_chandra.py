@@ -55,7 +55,7 @@ def planar_comparison(rung, end_time):
             "wall_time_3d_s": rung["wall_time_s"]}
 
 
-def run(quick=False):
+def run(quick=False, out="."):
     ladder = QUICK_LADDER if quick else LADDER
     end_time = QUICK_END_TIME if quick else END_TIME
     rungs, frames = [], {}
@@ -93,4 +93,4 @@ def run(quick=False):
                   BASILISK_BETA_MAX, abs(finest["beta_max_rel_diff_vs_basilisk"]), "relative", None,
                   "none set for the ladder: it reports the change of beta_max with resolution and its cost",
                   finest["particles"], finest["steps"], finest["wall_time_s"],
-                  extra={"end_time": end_time, "ladder": rungs, "planar_2d": planar}, plot=plot)
+                  extra={"end_time": end_time, "ladder": rungs, "planar_2d": planar}, plot=plot, out=out)

@@ -73,7 +73,7 @@ def settle(dim, radius_over_dx, gas=False):
     return result
 
 
-def run_dim(dim, quick=False, gas=False):
+def run_dim(dim, quick=False, gas=False, out="."):
     res = settle(dim, (QUICK_RESOLUTION if quick else RESOLUTION)[dim], gas)
     name = f"laplace-{dim}d" + ("-gas" if gas else "")
     passed = res["error"] <= TOLERANCE and (not gas or res["gas_particles_inside_drop_max"] == 0)
@@ -94,13 +94,13 @@ def run_dim(dim, quick=False, gas=False):
                   res["error"], "relative", passed, criterion,
                   res["particles"], res["steps"], res["wall_time_s"],
                   extra={k: v for k, v in res.items() if k not in ("particles", "steps", "wall_time_s", "error")},
-                  plot=plot)
+                  plot=plot, out=out)
 
 
 LAPLACE_2D = SimpleNamespace(SUMMARY="resting free drop (2-D): inside pressure vs sigma/R within 5 %, spurious Ca",
-                             run=lambda quick=False: run_dim(2, quick))
+                             run=lambda quick=False, out=".": run_dim(2, quick, out=out))
 LAPLACE_3D = SimpleNamespace(SUMMARY="resting free drop (3-D): inside pressure vs 2 sigma/R within 5 %, spurious Ca",
-                             run=lambda quick=False: run_dim(3, quick))
+                             run=lambda quick=False, out=".": run_dim(3, quick, out=out))
 LAPLACE_2D_GAS = SimpleNamespace(SUMMARY="resting drop in gas particles (2-D, density ratio 1000): pressure jump vs "
                                          "sigma/R within 5 %, no gas inside the drop",
-                                 run=lambda quick=False: run_dim(2, quick, gas=True))
+                                 run=lambda quick=False, out=".": run_dim(2, quick, gas=True, out=out))

@@ -92,7 +92,7 @@ def oscillate(dim, radius_over_dx, pressure_correction=False):
             "wall_time_s": wall, "history": {"t_s": t.tolist(), "moment": moment.tolist()}}
 
 
-def run_dim(dim, quick=False):
+def run_dim(dim, quick=False, out="."):
     resolution = (QUICK_RESOLUTION if quick else RESOLUTION)[dim]
     res = oscillate(dim, resolution)
     if not quick:
@@ -121,10 +121,10 @@ def run_dim(dim, quick=False):
                   res["particles"], res["steps"], res["wall_time_s"],
                   extra={k: v for k, v in res.items() if k not in ("particles", "steps", "wall_time_s", "error",
                                                                   "period_s", "period_ref_s")},
-                  plot=plot)
+                  plot=plot, out=out)
 
 
 OSCILLATION_2D = SimpleNamespace(SUMMARY="mode-2 oscillation of a free drop (2-D): period vs Lamb within 5 %",
-                                 run=lambda quick=False: run_dim(2, quick))
+                                 run=lambda quick=False, out=".": run_dim(2, quick, out=out))
 OSCILLATION_3D = SimpleNamespace(SUMMARY="mode-2 oscillation of a free drop (3-D): period vs Rayleigh within 5 %",
-                                 run=lambda quick=False: run_dim(3, quick))
+                                 run=lambda quick=False, out=".": run_dim(3, quick, out=out))

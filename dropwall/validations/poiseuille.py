@@ -50,7 +50,7 @@ def simulate(layers):
     return err, state, wall
 
 
-def run(quick=False):
+def run(quick=False, out="."):
     layers = 20 if quick else 40
     err, state, wall = simulate(layers)
 
@@ -72,4 +72,4 @@ def run(quick=False):
 
     return finish("poiseuille", quick, "steady velocity profile, L2 relative error", err, 0.0, err, "relative",
                   err <= TOLERANCE, f"L2 relative error <= {TOLERANCE:g}", state.n_fluid, state.step, wall,
-                  extra={"particles_across": layers, "t_end_s": 1.2 * WIDTH ** 2 / NU}, plot=plot)
+                  extra={"particles_across": layers, "t_end_s": 1.2 * WIDTH ** 2 / NU}, plot=plot, out=out)

@@ -130,7 +130,7 @@ def relax(angle, radius_over_dx, seed=None):
             "final_x": state.x.tolist()}
 
 
-def run_angle(angle, quick=False):
+def run_angle(angle, quick=False, out="."):
     seeds = [None] if quick else [None, *range(1, ENSEMBLE)]
     members = [relax(angle, QUICK_RESOLUTION if quick else RESOLUTION, seed) for seed in seeds]
     res = dict(members[0])
@@ -165,12 +165,13 @@ def run_angle(angle, quick=False):
     return finish(f"sessile-{angle:g}", quick, "equilibrium contact angle (deg)", res["contact_angle_deg"], angle,
                   res["angle_error_deg"], "absolute deg", passed,
                   f"angle within {ANGLE_TOLERANCE_DEG:g} deg and base radius within {100 * BASE_TOLERANCE:g} %",
-                  res["particles"], res["steps"], res["wall_time_s"], extra={"dimension": DIM, **extra}, plot=plot)
+                  res["particles"], res["steps"], res["wall_time_s"], extra={"dimension": DIM, **extra}, plot=plot,
+                  out=out)
 
 
 def _variant(angle):
     return SimpleNamespace(SUMMARY=f"2-D sessile drop at {angle} deg: angle within 5 deg, base radius within 5 %",
-                           run=lambda quick=False: run_angle(float(angle), quick))
+                           run=lambda quick=False, out=".": run_angle(float(angle), quick, out=out))
 
 
 SESSILE = {f"sessile-{a}": _variant(a) for a in (30, 90, 120)}

@@ -70,7 +70,7 @@ def retract(layers, travel=TRAVEL):
             "history": {"t_s": t.tolist(), "tip_m": tip.tolist()}}
 
 
-def run(quick=False):
+def run(quick=False, out="."):
     travel = QUICK_TRAVEL if quick else TRAVEL
     sheets = [retract(k, travel) for k in (QUICK_LAYERS if quick else LAYERS)]
     main = next(s for s in sheets if s["layers"] == REPORTED_LAYERS)
@@ -93,4 +93,4 @@ def run(quick=False):
                   "none set (report)", sum(s["particles"] for s in sheets), sum(s["steps"] for s in sheets),
                   sum(s["wall_time_s"] for s in sheets),
                   extra={"sheets": sheets},
-                  plot=plot)
+                  plot=plot, out=out)

@@ -2,7 +2,7 @@
 
 PySPH runs its shipped ``examples/elliptical_drop.py`` unmodified (Gaussian kernel with support 3h,
 h = 1.3 dx, EPEC predictor-corrector, adaptive step cfl = 0.3, XSPH), in a subprocess with the Python
-that has PySPH (benchmarks/pysph_elliptical_drop.py). dropwall runs the same particles (the lattice
+that has PySPH (pysph_elliptical_drop.py, beside this module). dropwall runs the same particles (the lattice
 of spacing 1/nx in the unit circle), c0 = 1400 m/s, alpha = 0.1 and end time 7.6 ms, in two set-ups:
 
 * ``matched-support``: the hyperbolic kernel with h = 1.95 dx, so its support 2h equals the Gaussian's

@@ -4,7 +4,7 @@ and accuracy comparison with dropwall.
 Run with the Python of a virtual environment that has PySPH installed (not the
 dropwall one), e.g.::
 
-    /tmp/pysph-venv/bin/python benchmarks/pysph_elliptical_drop.py \
+    /tmp/pysph-venv/bin/python dropwall/benchmarks/pysph_elliptical_drop.py \
         --nx 40 --json benchmarks/results/pysph_nx40.json
 
 What runs: PySPH's ``WCSPHScheme`` on one fluid array with no boundaries,
@@ -40,7 +40,7 @@ is disabled, so the run is serial and does no I/O.
 
 The accuracy figure is b, the largest particle y at tf, against the
 semi-axis b/R0 of the analytic solution interpolated from
-``validation/reference/monaghan1994_elliptical_drop_analytic.csv``.
+``dropwall/validations/reference/monaghan1994_elliptical_drop_analytic.csv``.
 """
 import argparse
 import json
@@ -59,7 +59,7 @@ from pysph.sph.scheme import WCSPHScheme
 KERNELS = {"cubic": CubicSpline, "wendland": WendlandQuintic}
 RHO0 = 1.0
 WARMUP_STEPS = 10
-REFERENCE = (Path(__file__).resolve().parents[1] / "validation" / "reference"
+REFERENCE = (Path(__file__).resolve().parents[1] / "validations" / "reference"
              / "monaghan1994_elliptical_drop_analytic.csv")
 
 

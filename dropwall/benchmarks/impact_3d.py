@@ -1,4 +1,4 @@
-"""The cold n-heptane impact in 3-D (cases/chandra-24C.yaml, all isothermal physics: viscosity, surface
+"""The cold n-heptane impact in 3-D (the shipped case chandra-24C, all isothermal physics: viscosity, surface
 tension with wetting, delta-SPH, shifting, Adami walls): cost per particle-step against N, interactions
 per second per core against the bare pair loop, memory per particle, the per-phase breakdown, and the
 start-up time with a cold and a warm numba cache.
@@ -9,7 +9,7 @@ of ``steps`` steps are timed and the median block gives the cost. The wall is 2 
 (``numerics.domain_radius = 2``): all the timed steps need; a full run's 4.5 D0 only adds wall
 particles that no pair loop visits. An interaction is a fluid-fluid or fluid-wall pair within the
 kernel support in one evaluation of the right-hand side, however many passes the physics takes
-(benchmarks/pair_loop.py counts the same way).
+(pair_loop.py counts the same way).
 """
 import json
 import math
@@ -19,13 +19,13 @@ import subprocess
 import sys
 import tempfile
 import time
-from pathlib import Path
 
 import numpy as np
 from numba import njit, prange
 
-HERE = Path(__file__).resolve().parent
-CASE = HERE.parent / "cases" / "chandra-24C.yaml"
+from dropwall.paths import CASES
+
+CASE = CASES / "chandra-24C.yaml"
 SIZES = (10_000, 30_000, 100_000, 300_000)
 QUICK_SIZES = (2_000, 6_000)
 
@@ -148,8 +148,8 @@ def default_case_breakdown(threads, after_contact=1e-3):
 
 
 def _in_subprocess(args, env=None):
-    out = subprocess.run([sys.executable, str(Path(__file__).resolve()), *map(str, args)], check=True,
-                         capture_output=True, text=True, env=env, cwd=HERE.parent)
+    out = subprocess.run([sys.executable, "-m", "dropwall.benchmarks.impact_3d", *map(str, args)], check=True,
+                         capture_output=True, text=True, env=env)
     return json.loads(out.stdout.strip().splitlines()[-1])
 
 
@@ -180,7 +180,7 @@ def startup():
         for label in ("cold", "warm"):
             start = time.perf_counter()
             out = subprocess.run([sys.executable, "-c", STARTUP_SCRIPT, str(CASE)], check=True, capture_output=True,
-                                 text=True, env=env, cwd=HERE.parent)
+                                 text=True, env=env)
             row = json.loads(out.stdout.strip().splitlines()[-1])
             row["process_to_first_step_s"] = time.perf_counter() - start
             rows[label] = row
@@ -189,7 +189,7 @@ def startup():
 
 def run(threads=(1, 2), quick=False, repeats=3, scheme="predictor-corrector", pair_loop_rows=None):
     """The scaling table over SIZES for each thread count, the start-up times, and the headline figures."""
-    from pair_loop import measure as bare
+    from .pair_loop import measure as bare
     sizes = QUICK_SIZES if quick else SIZES
     rows = []
     for t in threads:

@@ -2,7 +2,7 @@
 
     dropwall bench ambient-gas [--threads 2] [--quick]    # writes benchmarks/results/ambient-gas.json
 
-Each row runs cases/chandra-24C.yaml at the row's dimension, resolution and end time twice, with
+Each row runs the shipped case chandra-24C at the row's dimension, resolution and end time twice, with
 ``physics.ambient_gas`` false and true (gas box 2.5 D0 either side, lid at 1.5 D0), and reports the
 particles, steps, wall time and particle-steps/s of each and their ratios: the steps grow with the gas's
 sound speed (sqrt(rho_l / rho_g) = 24 x for n-heptane in air), the particles with the box. beta_max of
@@ -15,7 +15,7 @@ import tempfile
 from dropwall.case import load_case
 from dropwall.run import run_case
 
-from impact_3d import CASE
+from .impact_3d import CASE
 
 ROWS = ((2, 20, "1 ms"), (3, 10, "0.2 ms"))
 QUICK_ROWS = ((2, 12, "0.2 ms"),)
