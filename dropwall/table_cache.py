@@ -2,8 +2,8 @@
 so that a repeated case starts without CoolProp, whose import alone takes 2 s and 70 MB.
 
 An entry is keyed by the request (fluid, gas, pressure, table options), the bytes of every card in
-the package's properties/, the source of the modules that build the tables, and the CoolProp version: a changed card,
-code or library is a miss, never a stale table. Entries are pickles written atomically under
+the package's properties/, the source of the modules that build the tables, and the CoolProp version:
+a changed card, code or library is a miss, never a stale table. Entries are pickles written atomically under
 ``$DROPWALL_CACHE_DIR`` (default ``~/.cache/dropwall``), in ``property-tables/``;
 ``DROPWALL_CACHE_DIR=off`` turns the cache off. An unreadable entry is rebuilt.
 """
@@ -41,7 +41,10 @@ def cache_key(*request):
 
 
 def _cards(directory, prefix=""):
-    """(path below PROPERTIES, bytes) of every YAML card under ``directory``, in path order."""
+    """(path below PROPERTIES, bytes) of every YAML card under ``directory``, in path order (none if it is
+    missing: the card readers then say so)."""
+    if not directory.is_dir():
+        return
     for entry in sorted(directory.iterdir(), key=lambda e: e.name):
         if entry.is_dir():
             yield from _cards(entry, f"{prefix}{entry.name}/")

@@ -1,8 +1,14 @@
 """The command line: bad input exits 2 with a one-line message and no traceback."""
 import subprocess
 import sys
+from types import SimpleNamespace
 
+import pytest
+
+from dropwall import cli, fluids, materials
 from dropwall.paths import CASES
+from dropwall.validations import REGISTRY
+from dropwall.validations.common import finish
 
 
 def dropwall(*args):
@@ -31,3 +37,34 @@ def test_validate_list_names_every_validation():
         assert name in res.stdout
     res = dropwall("validate", "nonsense")
     assert res.returncode == 2 and "allowed" in res.stderr
+
+
+def test_a_shipped_case_runs_by_name():
+    res = dropwall("run", "chandra-24C", "--set", "drop.diameter=-2mm", "--out", "/tmp/x")
+    assert res.returncode == 2 and "drop.diameter" in res.stderr
+    res = dropwall("run", "no-such-case")
+    assert res.returncode == 2 and "shipped cases: chandra-24C, chandra-24C-gas-2d" in res.stderr
+
+
+@pytest.mark.parametrize("module, attribute, args, message", [
+    (fluids, "FLUID_CARDS", ["run", "chandra-24C"], "no fluid cards found in"),
+    (fluids, "GAS_CARDS", ["run", "chandra-24C"], "no gas cards found in"),
+    (materials, "MATERIAL_CARDS", ["run", "chandra-24C"], "no material cards found in"),
+    (cli, "CASES", ["run", "no-such-case"], "no shipped cases found in"),
+])
+def test_no_cards_found_says_where_it_looked(module, attribute, args, message, tmp_path, monkeypatch, capsys):
+    monkeypatch.setattr(module, attribute, tmp_path)
+    assert cli.main(args) == 2
+    err = capsys.readouterr().err
+    assert f"{message} {tmp_path}" in err and "allowed: \n" not in err and "cards: \n" not in err
+
+
+def test_validate_writes_under_out(tmp_path, monkeypatch):
+    def run(quick, out):
+        return finish("stub", quick, "metric", 1.0, 1.0, 0.0, "relative", True, "none", 1, 1, 1.0, out=out)
+    monkeypatch.setitem(REGISTRY, "stub", SimpleNamespace(SUMMARY="a stand-in", run=run))
+    monkeypatch.chdir(tmp_path)
+    assert cli.main(["validate", "stub", "--quick", "--out", "elsewhere"]) == 0
+    assert (tmp_path / "elsewhere" / "validation" / "results" / "stub-quick.json").is_file()
+    assert cli.main(["validate", "stub"]) == 0
+    assert (tmp_path / "validation" / "results" / "stub.json").is_file()

@@ -92,9 +92,9 @@ def test_critical_and_triple_points_from_coolprop8(liquids):
 
 # --- cross-check against independent correlations through `thermo` (fluids.THERMO_METHODS: DIPPR,
 # VDI Heat Atlas, Zabransky et al., CRC), at 24 degC, the normal boiling point minus 5 K and midway.
-# Bounds: the measured disagreement (benchmarks/property_lookup.py, "thermo_vs_coolprop") rounded up to
+# Bounds: the measured disagreement (dropwall/benchmarks/property_lookup.py, "thermo_vs_coolprop") rounded up to
 # the next 0.5 %, at least 1 %; each is within the few-percent uncertainty of generic DIPPR/VDI fits.
-# The large ones are documented in properties/README.md: n-dodecane sigma, mu, k near its boiling point
+# The large ones are documented in dropwall/properties/README.md: n-dodecane sigma, mu, k near its boiling point
 # (DIPPR/VDI vs the Huber 2004 and Mulero 2012 correlations), ethanol sigma (see the dedicated test).
 DISAGREEMENT_BOUND_PERCENT = {
     "ethanol":    dict(rho=1.0, cp=2.5, mu=1.0, k=3.0, sigma=4.0, p_sat=1.0, h_fg=1.0),
@@ -124,7 +124,7 @@ def test_liquid_against_independent_correlations(liquids, name):
 def test_ethanol_surface_tension_disagreement_is_the_documented_one(liquids):
     # Known: Mulero et al. (2012), CoolProp's correlation and the one dropwall uses, lies 3-6 % below the
     # VDI Heat Atlas PPDS fit at 340-390 K (Jasper 1972 and Somayajulu 1988 in thermo agree with VDI).
-    # The test fails if either source changes, so that properties/README.md is revisited.
+    # The test fails if either source changes, so that dropwall/properties/README.md is revisited.
     ethanol = liquids["ethanol"]
     for T, low, high in ((340.0, 3.0, 3.5), (360.0, 4.0, 4.7), (390.0, 5.2, 6.0)):
         coolprop = ethanol.liquid(T, 1e6).sigma           # sigma depends on T only; 10 bar keeps 390 K liquid

@@ -1,7 +1,7 @@
 """The default case in 3-D, n-heptane (1.5 mm, 0.93 m/s) on steel at 24 degC, 1 atm, theta = 30 deg:
 beta(t) through spreading and recoil on a resolution ladder, with the cost of each rung.
 
-Each rung runs cases/chandra-24C.yaml with surface tension and wetting on to ``END_TIME`` after
+Each rung runs the shipped case chandra-24C with surface tension and wetting on to ``END_TIME`` after
 contact, at ``LADDER`` particles per diameter. Reported per rung: beta_max (the main body's contact
 diameter / D0, ``beta_body``, as the Basilisk reference measures the main body; the all-wetted maximum
 beside it) and its time, beta at the end (the recoil), liquid particles, steps and wall time; and the relative
