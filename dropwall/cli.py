@@ -139,12 +139,17 @@ def _fluid(args):
         report = fluid_report(args.name, args.gas, pressure)
     except (PropertyError, MissingPackageData) as err:
         return _fail(f"fluid {args.name} at --pressure {args.pressure!r}: {err}", EXIT_INPUT)
-    plot = write_plot(report, args.out or f"fluid-{args.name}.png")
+    try:
+        plot = write_plot(report, args.out or f"fluid-{args.name}.png")
+    except ImportError:     # matplotlib is the optional extra 'plots'
+        plot = None
+        print("dropwall: note: matplotlib is not installed: no plot (pip install 'dropwall[plots]')", file=sys.stderr)
     if args.json:
         print(json.dumps(report.as_json(), indent=1, allow_nan=False))
     else:
         print_table(report)
-        print(f"plot written to {plot}")
+        if plot:
+            print(f"plot written to {plot}")
     return 0
 
 

@@ -68,3 +68,10 @@ def test_validate_writes_under_out(tmp_path, monkeypatch):
     assert (tmp_path / "elsewhere" / "validation" / "results" / "stub-quick.json").is_file()
     assert cli.main(["validate", "stub"]) == 0
     assert (tmp_path / "validation" / "results" / "stub.json").is_file()
+
+
+def test_fluid_without_matplotlib_prints_the_table_and_says_why_there_is_no_plot(tmp_path, monkeypatch, capsys):
+    monkeypatch.setitem(sys.modules, "matplotlib", None)     # import matplotlib raises ImportError
+    assert cli.main(["fluid", "n-heptane", "--out", str(tmp_path / "curves.png")]) == 0
+    out, err = capsys.readouterr()
+    assert "n-Heptane at 101325 Pa" in out and "matplotlib is not installed" in err and not (tmp_path / "curves.png").exists()
