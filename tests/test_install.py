@@ -67,7 +67,7 @@ def test_the_installed_wheel_finds_its_cards_and_runs_a_shipped_case(installed, 
     dropwall, env, package = installed
     before = _files(package)
     fluid = _run([dropwall, "fluid", "n-heptane"], cwd=tmp_path, env=env)
-    assert "n-heptane" in fluid.stdout and (tmp_path / "fluid-n-heptane.png").is_file()
+    assert "n-Heptane at 101325 Pa" in fluid.stdout and (tmp_path / "fluid-n-heptane.png").is_file()
     unknown = subprocess.run([dropwall, "fluid", "no-such-liquid"], cwd=tmp_path, env=env, capture_output=True,
                              text=True, timeout=120)
     assert unknown.returncode == 2 and "available fluid cards: ethanol, n-decane" in unknown.stderr
