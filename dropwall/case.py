@@ -1,7 +1,8 @@
 """Case files: YAML in, a validated case with every value in SI out.
 
 A case has the sections ``drop``, ``wall``, ``ambient``, ``numerics`` and ``physics`` plus an optional
-``name``, ``description`` and ``extends`` (a base case, path relative to the file). :data:`SCHEMA`
+``name``, ``description`` and ``extends`` (a base case: a path relative to the file, or the name of a
+case shipped with dropwall). :data:`SCHEMA`
 is the contract: every key, its kind, its default (``REQUIRED`` if none) and the range allowed.
 Errors name the key, the value and what is allowed.
 """
@@ -12,6 +13,7 @@ import yaml
 
 from . import fluids
 from .materials import available_materials
+from .paths import CASES
 from .property_tables import build_property_tables
 from .sph.integrator import SCHEMES
 from .sph.kernels import DEFAULT_KERNEL, KERNEL_IDS
@@ -174,8 +176,11 @@ def _read_with_bases(path, chain):
     if base is None:
         return data
     if not isinstance(base, str):
-        raise CaseError(f"extends = {base!r}: must be the path of a base case file")
-    merged = _read_with_bases(path.parent / base, chain + [path])
+        raise CaseError(f"extends = {base!r}: must be the path of a base case file or a shipped case's name")
+    base_path = path.parent / base
+    if not base_path.exists() and (CASES / f"{base}.yaml").exists():
+        base_path = CASES / f"{base}.yaml"          # a shipped case by name, e.g. extends: chandra-24C
+    merged = _read_with_bases(base_path, chain + [path])
     _deep_merge(merged, data)
     return merged
 

@@ -84,6 +84,13 @@ def test_extends_and_overrides(tmp_path):
         load_case(child, ["drop.velocity"])
 
 
+def test_extends_a_shipped_case_by_name(tmp_path):
+    child = tmp_path / "mine.yaml"
+    child.write_text("extends: chandra-24C\nname: mine\ndrop:\n  velocity: 2 m/s\n")
+    case = load_case(child)
+    assert case.drop.velocity == 2.0 and case.drop.fluid == "n-heptane" and case.name == "mine"
+
+
 def test_circular_extends(tmp_path):
     (tmp_path / "a.yaml").write_text("extends: b.yaml\n")
     (tmp_path / "b.yaml").write_text("extends: a.yaml\n")
