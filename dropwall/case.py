@@ -68,7 +68,9 @@ SCHEMA = {
         "temperature": Field("temperature", low=0.0, low_open=True, high=2500.0, help="ambient gas temperature"),
     },
     "numerics": {
-        "dimension": Field("int", 3, low=2, high=3, help="2 (planar) or 3"),
+        "dimension": Field("choice", 3, choices=_const(2, 3, "axisymmetric"),
+                           help="2 (planar), 3, or axisymmetric (a round drop meeting the wall head-on, computed in "
+                                "the (r, z) half-plane)"),
         "particles_per_diameter": Field("int", 20, low=4, high=400, help="D0 / particle spacing"),
         "kernel": Field("choice", DEFAULT_KERNEL, choices=lambda: list(KERNEL_IDS), help="smoothing kernel"),
         "smoothing_ratio": Field("float", 1.3, low=1.0, high=2.5, help="h / particle spacing"),
@@ -265,7 +267,7 @@ def _check_field(key, f, value):
         return value
     allowed = f.choices()
     if value not in allowed:
-        raise CaseError(f"{key} = {value!r}: unknown; allowed: {', '.join(allowed)}")
+        raise CaseError(f"{key} = {value!r}: unknown; allowed: {', '.join(str(a) for a in allowed)}")
     return value
 
 
@@ -291,8 +293,24 @@ def _boiling_point(fluid, gas, p):
 GAS_CLEARANCE = 3   # particle spacings of gas the lid must leave above the top of the drop at the start
 
 
+def _check_axisymmetric(values):
+    """An axisymmetric run needs a scene that is round about the wall normal through the drop's centre."""
+    why = "numerics.dimension = axisymmetric computes rings about the wall normal through the drop's centre"
+    if values["wall"]["inclination"] != 0.0:
+        raise CaseError(f"wall.inclination = {values['wall']['inclination']:g} deg: {why}, so the drop must "
+                        "meet the wall head-on; allowed: 0 deg (use numerics.dimension = 3 for inclined walls)")
+    if values["physics"]["ambient_gas"]:
+        raise CaseError(f"physics.ambient_gas = true: gas particles are {UNAVAILABLE} with numerics.dimension = "
+                        "axisymmetric; allowed: false (or numerics.dimension = 2 or 3)")
+    if values["numerics"]["pressure_correction"]:
+        raise CaseError(f"numerics.pressure_correction = true: the corrected pressure force is {UNAVAILABLE} with "
+                        "numerics.dimension = axisymmetric; allowed: false")
+
+
 def _check_consistency(values):
     drop, ambient, num = values["drop"], values["ambient"], values["numerics"]
+    if num["dimension"] == "axisymmetric":
+        _check_axisymmetric(values)
     if values["physics"]["ambient_gas"] and num["pressure_correction"]:
         raise CaseError("numerics.pressure_correction = true: the corrected pressure force exists for runs "
                         "without gas particles only; allowed with physics.ambient_gas = true: false")

@@ -7,7 +7,7 @@ Definitions (DESIGN.md Sec. 7), for positions in the wall frame (wall plane z = 
   into fragments that still wet the wall (secondary droplets that land back on the wall count too);
 * ``beta`` (contact spread factor) = D/D0 with D the wetted diameter: in 3-D twice the largest
   wall-parallel distance of a contact particle from the contact patch's centroid, in 2-D the width of
-  the contact patch; plus one spacing (a particle stands for dx of liquid, centre to edge dx/2 each side);
+  the contact patch, axisymmetric (x[:, 0] = r) twice the largest radius; plus one spacing (a particle stands for dx of liquid, centre to edge dx/2 each side);
 * ``beta_body`` = the same for the contact particles of the main body alone (fragments left out), the
   quantity an interface-capturing code's contact radius follows as long as its lamella stays whole,
   so ``beta_body <= beta``;
@@ -69,28 +69,30 @@ def _components(start, nbr, n):
     return labels
 
 
-def _lateral_diameter(points, dim, dx):
+def _lateral_diameter(points, dim, dx, axisymmetric):
     if points.shape[0] == 0:
         return 0.0
     lateral = points[:, : dim - 1]
+    if axisymmetric:
+        return float(2.0 * lateral.max() + dx)
     if dim == 2:
         return float(lateral.max() - lateral.min() + dx)
     r = np.sqrt(((lateral - lateral.mean(axis=0)) ** 2).sum(axis=1))
     return float(2.0 * r.max() + dx)
 
 
-def impact_diagnostics(x, v, m, dx, d0):
+def impact_diagnostics(x, v, m, dx, d0, axisymmetric=False):
     """One time-series row: beta, beta_body, beta_extent, height (m), kinetic energy (J), liquid mass (kg),
-    droplets."""
+    droplets. ``axisymmetric``: x holds (r, z) and m ring masses."""
     dim = x.shape[1]
     labels, main, counts = droplet_labels(x, dx)
     body = x[labels == main]
     all_contact = x[:, -1] < CONTACT_LAYER * dx
     detached = [c for c in range(len(counts)) if c != main and counts[c] >= MIN_DROPLET_PARTICLES]
     return {
-        "beta": _lateral_diameter(x[all_contact], dim, dx) / d0,
-        "beta_body": _lateral_diameter(x[all_contact & (labels == main)], dim, dx) / d0,
-        "beta_extent": _lateral_diameter(x, dim, dx) / d0,
+        "beta": _lateral_diameter(x[all_contact], dim, dx, axisymmetric) / d0,
+        "beta_body": _lateral_diameter(x[all_contact & (labels == main)], dim, dx, axisymmetric) / d0,
+        "beta_extent": _lateral_diameter(x, dim, dx, axisymmetric) / d0,
         "height_m": float(body[:, -1].max() + 0.5 * dx),
         "kinetic_energy_J": float(0.5 * np.sum(m * np.einsum("ij,ij->i", v, v))),
         "liquid_mass_kg": float(m.sum()),

@@ -100,7 +100,8 @@ def run_case(case, out_dir, resume=False, progress=None):
         liquid = state.liquid()
         _check_liquid_reach(scene, state, liquid)
         row = {"t_s": t_rel, "step": state.step,
-               **impact_diagnostics(state.x[liquid], state.v[liquid], state.m[liquid], scene.dx, scene.diameter),
+               **impact_diagnostics(state.x[liquid], state.v[liquid], state.m[liquid], scene.dx, scene.diameter,
+                                   scene.prm.axisymmetric),
                "max_density_deviation": float(np.max(np.abs(state.rho[liquid] / scene.prm.rho0 - 1.0))),
                "max_speed_m_s": float(np.sqrt(np.max(np.einsum("ij,ij->i", state.v[liquid], state.v[liquid]))))}
         if scene.prm.multiphase:

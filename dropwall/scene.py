@@ -5,6 +5,10 @@ falls onto it along -z. With ``physics.ambient_gas`` the drop sits in a layer of
 (liquid-gas multiphase, sph/phases.py) up to a lid at z = ``numerics.gas_height`` D0, periodic
 across the wall's width; without it the gas is a free surface at the ambient pressure.
 
+With ``numerics.dimension: axisymmetric`` the scene is the (r, z) half-plane r > 0 (first axis r,
+last z): each particle is a ring about the drop's axis with the ring's mass (sph/axisymmetric.py), the
+wall spans the axis on both sides so that the axis ghosts meet it too.
+
 An inclined wall (``wall.inclination`` = alpha) is the same wall with gravity and the drop velocity
 turned by alpha: the drop still falls vertically in the laboratory, so it meets the wall with normal
 speed U0 cos(alpha) and tangential speed U0 sin(alpha) down the slope (+x).
@@ -121,7 +125,9 @@ def _lattice_keys(points, dx):
 def impact_scene(case):
     """Build the drop-impact scene of ``case`` (see module docstring for the frame)."""
     drop, wall, amb, num, phys = case.drop, case.wall, case.ambient, case.numerics, case.physics
-    dim = num.dimension
+    axisymmetric = num.dimension == "axisymmetric"
+    dim = 2 if axisymmetric else num.dimension
+    space_dim = 3 if axisymmetric else dim        # the dimension of the physical drop
     tables = build_property_tables(drop.fluid, amb.gas, amb.pressure)
     liquid = liquid_from_tables(tables, drop.temperature)
     d0, u0 = drop.diameter, drop.velocity
@@ -138,15 +144,19 @@ def impact_scene(case):
     gap = INITIAL_GAP * dx
     x = lattice_in_ball(d0, dx, dim, centre=[0.0] * (dim - 1) + [0.5 * d0 + gap])
     x[:, -1] += (gap + 0.5 * dx) - x[:, -1].min()          # lowest particle one half-spacing above the gap
+    if axisymmetric:
+        x = x[x[:, 0] > 0.0]                                  # the half-plane r > 0
     n_drop = x.shape[0]
-    volume = math.pi * d0 ** 3 / 6.0 if dim == 3 else math.pi * d0 ** 2 / 4.0
+    volume = math.pi * d0 ** 3 / 6.0 if space_dim == 3 else math.pi * d0 ** 2 / 4.0
     layers = wall_layers_needed(h, dx)
     half_width = num.domain_radius * d0
     n_side = int(math.ceil(half_width / dx))
     wall_x = flat_wall(half_width, dx, dim, layers)
     wall_normal = np.zeros_like(wall_x)
     wall_normal[:, -1] = 1.0
-    mass = np.full(n_drop, liquid.rho * volume / n_drop)     # exact drop mass (per unit depth in 2-D)
+    # exact drop mass (per unit depth in planar 2-D), shared equally; axisymmetric: by ring volume 2 pi r dx^2
+    share = x[:, 0] if axisymmetric else np.ones(n_drop)
+    mass = liquid.rho * volume * share / share.sum()
     v = np.tile(velocity, (n_drop, 1))
     rho = np.full(n_drop, liquid.rho)
     T = np.full(n_drop, liquid.T_K)
@@ -173,13 +183,14 @@ def impact_scene(case):
         upper[-1] = gas.height + 0.5 * dx
 
     sigma = liquid.sigma if phys.surface_tension else 0.0
-    u_ref = reference_speed(u0, g, d0, sigma, liquid.rho, dim)
+    u_ref = reference_speed(u0, g, d0, sigma, liquid.rho, space_dim)
     c0 = num.sound_speed_factor * u_ref
     prm = make_params(dim, num.kernel, dx, num.smoothing_ratio, liquid.rho, c0, eos=num.eos,
                       mu=liquid.mu if phys.viscosity else 0.0, alpha=num.artificial_viscosity,
                       delta=num.density_diffusion, gravity=gravity, shift=num.shifting, sigma=sigma,
                       contact_angle=wall.contact_angle if phys.surface_tension else None,
-                      rho0_gas=None if gas is None else gas.rho, pressure_correction=num.pressure_correction)
+                      rho0_gas=None if gas is None else gas.rho, pressure_correction=num.pressure_correction,
+                      axisymmetric=axisymmetric)
     state = ParticleState(x=x, v=v, rho=rho, m=mass, ids=np.arange(x.shape[0]), wall_x=wall_x,
                           wall_v=np.zeros_like(wall_x), wall_volume=dx ** dim, T=T, phase=phase)
     contact_time = gap / (u0 * math.cos(alpha))
@@ -196,7 +207,12 @@ def impact_scene(case):
                      "resolved only down to the particle spacing")
     if abs(wall.temperature - drop.temperature) > 1e-9:
         notes.append("isothermal run: wall.temperature is recorded but heat transfer is off")
-    if dim == 2:
+    if axisymmetric:
+        notes.append("axisymmetric (experimental, not yet validated against the impact references; at 40 particles "
+                     "per D0 and more the lamella's rings crowd the wall and a run stops near 1 ms: "
+                     "docs/method/axisymmetric.md): rings about the drop's axis, so nothing that breaks the symmetry "
+                     "(fingers, crown splash, azimuthal break-up) can form; use numerics.dimension = 3 for those")
+    if num.dimension == 2:
         notes.append("planar 2-D: a cylinder of liquid, not a round drop; use 3-D for comparisons with experiments")
     return Scene(state=state, prm=prm, coeffs=StepCoefficients(cfl=num.cfl), diameter=d0, speed=u0, dx=dx,
                  contact_time=contact_time, end_time=contact_time + num.end_time,

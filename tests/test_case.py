@@ -40,7 +40,7 @@ def test_contract_key_paths_exist():
     ("ambient.pressure", "40 bar", ["ambient.pressure", "critical pressure", "n-heptane"]),
     ("drop.temperature", "120 degC", ["drop.temperature", "n-heptane"]),
     ("drop.fluid", "mercury", ["drop.fluid", "mercury", "n-heptane", "water"]),
-    ("numerics.dimension", 4, ["numerics.dimension", "4", ">= 2 and <= 3"]),
+    ("numerics.dimension", 4, ["numerics.dimension", "4", "2, 3, axisymmetric"]),
     ("numerics.kernel", "gauss", ["numerics.kernel", "hyperbolic", "wendland_c2"]),
     ("physics.heat_transfer", True, ["physics.heat_transfer", "not available", "false"]),
     ("physics.surface_tension", "yes", ["physics.surface_tension", "true or false"]),
@@ -48,13 +48,29 @@ def test_contract_key_paths_exist():
     ("numerics.output_interval", "9 ms", ["numerics.output_interval", "end_time"]),
 ])
 def test_bad_values_are_named(key, value, words):
-    raw = raw_default()
+    assert_refused(raw_default(), key, value, words)
+
+
+def assert_refused(raw, key, value, words):
+    """Setting ``key`` to ``value`` in ``raw`` is refused with a message holding every one of ``words``."""
     section, name = key.split(".")
     raw[section][name] = value
     with pytest.raises(CaseError) as info:
         validate(raw)
     for word in words:
         assert word in str(info.value)
+
+
+@pytest.mark.parametrize("key, value, words", [
+    ("wall.inclination", "10 deg", ["wall.inclination", "axisymmetric", "0 deg"]),
+    ("physics.ambient_gas", True, ["physics.ambient_gas", "axisymmetric", "allowed: false"]),
+    ("numerics.pressure_correction", True, ["numerics.pressure_correction", "axisymmetric", "allowed: false"]),
+])
+def test_axisymmetric_refuses_what_is_not_round(key, value, words):
+    raw = raw_default()
+    raw["numerics"]["dimension"] = "axisymmetric"
+    validate(raw)                                       # the default case is round: accepted
+    assert_refused(raw, key, value, words)
 
 
 def test_unknown_and_missing_keys():

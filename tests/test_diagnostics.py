@@ -16,6 +16,16 @@ def test_contact_diameter_of_a_flat_disc():
     assert row["main_body_in_contact"] and row["droplets_detached"] == 0
 
 
+def test_contact_diameter_of_an_axisymmetric_film():
+    """A film of rings out to r = 1 (the (r, z) half-plane): beta = 2 r_max + dx, as the 3-D disc's."""
+    dx, d0 = 0.1, 1.0
+    film = box_lattice([0.0, 0.0], [1.0, 2 * dx], dx)
+    row = impact_diagnostics(film, np.zeros_like(film), film[:, 0], dx, d0, axisymmetric=True)
+    assert row["beta"] == pytest.approx(2 * 0.95 + dx, rel=1e-12)
+    # the planar 2-D reading of the same points is the patch's width, half of it
+    assert impact_diagnostics(film, np.zeros_like(film), film[:, 0], dx, d0)["beta"] == pytest.approx(1.0)
+
+
 def test_droplets_are_counted_and_lifted_ones_are_off_the_wall():
     dx = 0.1
     body = box_lattice([-1, -1, 0], [1, 1, 0.2], dx)

@@ -40,6 +40,21 @@ def test_two_dimensional_scene_and_switches():
     assert np.allclose(sc.state.v, [0.0, -0.93])
 
 
+def test_axisymmetric_scene_holds_rings_of_the_drop():
+    """Rings in the half-plane r > 0: masses proportional to r, summing to the 3-D drop's mass; the wall
+    spans the axis so that the axis ghosts meet it."""
+    sc = scene_for("numerics.dimension=axisymmetric")
+    st = sc.state
+    assert st.dim == 2 and sc.prm.axisymmetric and (st.x[:, 0] > 0).all()
+    assert st.m.sum() == pytest.approx(sc.liquid.rho * math.pi * 1.5e-3 ** 3 / 6, rel=1e-12)
+    np.testing.assert_allclose(st.m / st.x[:, 0], st.m[0] / st.x[0, 0], rtol=1e-12)
+    # the half-disc of radius 5 dx holds about (pi/8) 10^2 lattice sites
+    assert st.n_fluid == pytest.approx(math.pi / 8 * 100, rel=0.15)
+    assert st.wall_x[:, 0].min() < -2.5 * sc.prm.h
+    assert np.allclose(st.v, [0.0, -0.93])
+    assert any("axisymmetric" in note for note in sc.notes)
+
+
 def test_ambient_gas_fills_the_box_around_the_drop():
     """Gas on the drop's lattice up to the lid, none on a drop site; the gas density is air's at 24 degC,
     1 atm (ideal gas p M / (R T) to 0.1 %: air's compressibility factor there is 0.9997)."""

@@ -25,6 +25,7 @@ import numpy as np
 
 from ..phase_times import PhaseTimes
 from .particle_properties import ParticleProperties
+from .axisymmetric import AxisGhosts, hoop_rates, reflect_across_axis
 from .phases import GAS, LIQUID, phase_pressure_field
 from .checks import count_inadmissible, max_displacement
 from .neighbours import Grid, bin_particles, pair_list_binned, transpose_pairs
@@ -98,6 +99,8 @@ class Integrator:
         self.wall_dir = np.zeros((state.n_fluid, 3))
         self.on_contact_line = np.zeros(state.n_fluid, dtype=np.bool_)   # surface_tension.contact_line_particles
         self.ws = Workspace(state.n_fluid, dim, half_kick=scheme == "leapfrog", correction=prm.pressure_correction)
+        # axisymmetric: the mirror ghosts of the particles within a search radius of the axis
+        self.axis = AxisGhosts(state.n_fluid, dim, (SUPPORT_RADIUS + SKIN) * prm.h) if prm.axisymmetric else None
         self.box = np.zeros(3)
         self.periodic_lower = np.zeros(3)
         if periodic is not None:
@@ -156,6 +159,11 @@ class Integrator:
             self.properties.update(state.T, state.phase)
         x = state.x
         sorted_order = np.arange(state.n_fluid)          # the fluid is now in cell order
+        if self.axis is not None:                        # the lists run over the particles and their ghosts
+            self.axis.select(x)
+            x = self.axis.positions(x)
+            g = self._search_grid(x.min(axis=0), x.max(axis=0), dim)
+            cell_start, sorted_order = bin_particles(x, dim, g.origin, g.cell_size, g.ncell, g.box)
         ff = pair_list_binned(x, x, cell_start, sorted_order, dim, g.origin, g.cell_size, g.ncell, g.box, radius,
                               True)
         if state.n_wall:
@@ -165,22 +173,29 @@ class Integrator:
             fw = pair_list_binned(x, state.wall_x, wall_start, wall_order, dim, wg.origin, wg.cell_size, wg.ncell,
                                   wg.box, radius, False)
         else:
-            fw = (np.zeros(state.n_fluid + 1, dtype=np.int64), np.zeros(0, dtype=np.int32))
+            fw = (np.zeros(x.shape[0] + 1, dtype=np.int64), np.zeros(0, dtype=np.int32))
         wf = transpose_pairs(fw[0], fw[1], state.n_wall)
         active_walls = np.flatnonzero(np.diff(wf[0]) > 0)
         return NeighbourLists(ff, fw, wf, active_walls)
 
     def _rates(self, state, x, v, rho, lists, acc=None, drho=None):
         """Accelerations and density rates at (x, v, rho) into ``acc``, ``drho`` (the workspace's first
-        pair when not given); returns them."""
+        pair when not given); returns them. Axisymmetric: the pair loops run on the particles and their
+        axis ghosts (axisymmetric.py), then the hoop terms are added to the particles' rates."""
         prm = self.prm
         acc = self.ws.acc0 if acc is None else acc
         drho = self.ws.drho0 if drho is None else drho
-        p = self.ws.p
+        m, mu, sigma, phase = state.m, self.properties.mu, self.properties.sigma, self._phase(state)
+        p, acc_all, drho_all = self.ws.p, acc, drho
+        normal, wall_gap, wall_dir, curvature, on_line = (self.normal, self.wall_gap, self.wall_dir, self.curvature,
+                                                          self.on_contact_line)
+        if self.axis is not None:
+            x, v, rho, m, mu, sigma, phase = self.axis.fields(x, v, rho, m, mu, sigma, phase)
+            p, acc_all, drho_all = self.axis.scratch()[:3]
+            normal, wall_gap, wall_dir, curvature, on_line = self.axis.surface()
         (ffs, ff), (fws, fw), (wfs, wf) = lists.ff, lists.fw, lists.wf
         w = self.walls
         with self.times("walls"):
-            phase = self._phase(state)
             phase_pressure_field(prm, rho, phase, p)
             wg = w.gas if prm.multiphase else w      # the wall state the gas particles meet
             sources = ((w, LIQUID), (wg, GAS)) if prm.multiphase else ((w, -1),)   # -1: every fluid particle
@@ -191,17 +206,26 @@ class Integrator:
         correction = self.ws.correction
         if prm.pressure_correction:
             with self.times("gradient_correction"):
-                correction_matrices(x, state.m, rho, state.wall_x, w.m, w.rho, ffs, ff, fws, fw, self.box, prm,
-                                    correction)
+                correction_matrices(x, m, rho, state.wall_x, w.m, w.rho, ffs, ff, fws, fw, self.box, prm, correction)
         with self.times("fluid_rates"):
-            fluid_rates(x, v, rho, p, state.m, self.properties.mu, phase, state.wall_x, state.wall_v, w.v_noslip, w.rho,
-                        w.p, w.m, wg.v_noslip, wg.p, self.wall_unit_normal, ffs, ff, fws, fw, self.box, prm, acc,
-                        drho, self.normal, self.wall_gap, self.wall_dir, correction)
+            fluid_rates(x, v, rho, p, m, mu, phase, state.wall_x, state.wall_v, w.v_noslip, w.rho, w.p, w.m,
+                        wg.v_noslip, wg.p, self.wall_unit_normal, ffs, ff, fws, fw, self.box, prm, acc_all, drho_all,
+                        normal, wall_gap, wall_dir, correction)
         if prm.sigma > 0.0:
+            if self.axis is not None:
+                self.axis.mirror_surface()
             with self.times("curvature_csf"):
-                surface_tension_acceleration(x, state.m, rho, self.properties.sigma, self.normal, self.wall_gap,
-                                             self.wall_dir, ffs, ff, self.box, self.prm, acc, self.curvature,
-                                             self.on_contact_line)
+                surface_tension_acceleration(x, m, rho, sigma, normal, wall_gap, wall_dir, ffs, ff, self.box, prm,
+                                             acc_all, curvature, on_line)
+        if self.axis is not None:
+            with self.times("hoop_terms"):
+                n = state.n_fluid
+                np.copyto(acc, acc_all[:n])
+                np.copyto(drho, drho_all[:n])
+                np.copyto(self.normal, normal[:n])
+                np.copyto(self.curvature, curvature[:n])
+                hoop_rates(n, x, v, rho, p, m, mu, state.wall_x, state.wall_v, w.m, w.rho, ffs, ff, fws, fw, prm,
+                           acc, drho)
         return acc, drho
 
     def pressure(self, state):
@@ -253,6 +277,8 @@ class Integrator:
             self._check_new_state(state, x_new, v_new, rho_new)
             self._last_move = max_displacement(x_new, state.x, self._no_wrap)
             self._wrap(x_new)
+            if self.axis is not None:
+                reflect_across_axis(x_new, v_new)
         ws = self.ws      # the new state takes the workspace arrays; the old ones become the next scratch
         state.x, ws.x_new = x_new, state.x
         state.v, ws.v_new = v_new, state.v
@@ -285,9 +311,15 @@ class Integrator:
         """Shift ``x`` in place (shifting.py); ``scratch`` is an (N, dim) array free at this point."""
         if self.prm.shift > 0.0:
             with self.times("shifting"):
-                shift_positions(x, state.m, rho, self._phase(state), state.wall_x, self.walls.m, self.walls.rho,
-                                lists.ff[0], lists.ff[1], lists.fw[0], lists.fw[1], self.box, self.prm,
-                                speed_max, dt, scratch)
+                x_all, m, phase = x, state.m, self._phase(state)
+                if self.axis is not None:           # shifted beside the ghosts, then the particles taken back
+                    x_all, _, rho, m, _, _, phase = self.axis.fields(x, state.v, rho, m, self.properties.mu,
+                                                                     self.properties.sigma, phase)
+                    scratch = self.axis.scratch()[3]
+                shift_positions(x_all, m, rho, phase, state.wall_x, self.walls.m, self.walls.rho, lists.ff[0],
+                                lists.ff[1], lists.fw[0], lists.fw[1], self.box, self.prm, speed_max, dt, scratch)
+                if self.axis is not None:
+                    np.copyto(x, x_all[:state.n_fluid])
 
     def _predictor_corrector(self, state, t_end, lists):
         """The predictor-corrector from the current state into the workspace, without touching the state.

@@ -55,6 +55,9 @@ f = sigma kappa n (force per volume, n = grad c), applied to the particles of th
   with it, the rims of the lamella and of its holes), and the lamella kept spreading after Basilisk's
   plateau (beta_max 4.89 against 4.07 at 20 per D0; 3.84 with it, then receding as Basilisk does;
   4.28 since shifting.py leaves a surface meeting the wall unshifted).
+* Axisymmetric (prm.axisymmetric, sph/axisymmetric.py): the fit is the meridional section's, and the
+  azimuthal principal curvature of the surface of revolution is added (:func:`azimuthal_curvature`);
+  the cap is then 2 / h.
   An actual angle
   larger than theta then reads as a concave kink and pulls the contact line outward, a smaller one
   as a convex kink and pulls it back: the contact-angle boundary condition of VOF codes (the normal
@@ -81,6 +84,8 @@ MAX_CURVATURE_H = 1.0     # |kappa| is capped at (d - 1) / h: a radius of curvat
 #                            and the cap bounds the force, so the capillary time-step limit holds
 SURFACE_DENSITY_WIDTH = 0.54  # standard deviation of W_s in h: 0.7 dx at h = 1.3 dx (its lattice sums then follow
 #                               a stretch to 0.2 %; at h = 1.1 dx, 0.6 dx, to 2.3 %)
+AXIS_BLEND_H = 3.0         # axisymmetric: within this many h of the axis the azimuthal curvature is blended into
+#                            the meridional one (azimuthal_curvature)
 CONTACT_MIN_TILT = 0.2     # |tangential part of n^| below this (surface within 11.5 deg of parallel to the
 #                            wall, e.g. a film one particle thick): no contact line is recognised, no ghosts
 
@@ -310,17 +315,42 @@ def surface_tension_acceleration(x, m, rho, sigma, normal, wall_gap, wall_dir, f
             / (1.0 + slope2) ** 1.5 / h
         kappa = kappa_centres / (1.0 + kappa_centres * SURFACE_OFFSET * prm.dx / (dim - 1))
         kappa = max(-MAX_CURVATURE_H * (dim - 1) / h, min(MAX_CURVATURE_H * (dim - 1) / h, kappa))
-        curvature[a] = kappa
         # inward unit normal of the fitted graph: n^ - g . t, normalised
         f0 = n0 - g1 * s0 - g2 * u0
         f1 = n1 - g1 * s1 - g2 * u1
         f2 = n2 - g1 * s2 - g2 * u2
         fn = math.sqrt(f0 * f0 + f1 * f1 + f2 * f2)
+        if prm.axisymmetric:
+            kappa += azimuthal_curvature(xa[0], f0 / fn, kappa, prm)
+            kappa = max(-2.0 * MAX_CURVATURE_H / h, min(2.0 * MAX_CURVATURE_H / h, kappa))
+        curvature[a] = kappa
         scale = sigma[a] * kappa * mag / (coverage * rho[a] * fn)
         acc[a, 0] += scale * f0
         acc[a, 1] += scale * f1
         if dim == 3:
             acc[a, 2] += scale * f2
+
+
+@njit(cache=True, inline="always")
+def azimuthal_curvature(r_centre, n_r, kappa_meridional, prm):
+    """The second principal curvature (1/m, > 0 on a convex drop) of a surface of revolution about the z
+    axis, at the surface point half a spacing outside a surface particle at radius ``r_centre`` (m) of
+    inward unit normal with radial component ``n_r``: -n_r / r at the surface's radius r (for a sphere
+    of radius R, n_r = -r / R and the curvature is 1 / R; Kralchevsky & Nagayama 2001, Particles at
+    Fluid Interfaces and Membranes, Eq. (2.20)).
+
+    Near the axis both n_r and r go to zero and their ratio takes the noise of n_r times 1 / r; within
+    w = AXIS_BLEND_H h of it the smooth-surface limit, equal principal curvatures on the axis, is blended
+    in linearly: kappa_az = (1 - r/w) kappa_meridional + (r/w)(-n_r / r) = (1 - r/w) kappa_meridional
+    - n_r / w, with no 1/r left (exact for spheres at every r). The width is measured: on a resting free
+    drop at water's viscosity (R/dx = 20) the largest speed after 1.4 ms was 0.42, 0.11 and 0.10 m/s
+    with w = h, 3 h and 4 h (w = 2 h broke down at 1.3 ms; planar 2-D: 0.05 m/s), the pole's particles
+    carrying the noise."""
+    r = max(r_centre - n_r * SURFACE_OFFSET * prm.dx, 0.0)
+    width = AXIS_BLEND_H * prm.h
+    if r >= width:
+        return -n_r / r
+    return (1.0 - r / width) * kappa_meridional - n_r / width
 
 
 @njit(cache=True, inline="always")

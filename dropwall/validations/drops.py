@@ -3,6 +3,9 @@
 The liquid is water-like (rho 1000 kg/m^3, sigma 0.072 N/m) with R = 1 mm; each validation picks the
 viscosity its measurement needs. No gravity. The numerical sound speed is 10 x the capillary speed
 sqrt(sigma (d - 1) / (rho R)), so the Laplace pressure compresses the liquid by 1 %.
+
+``dim`` is 2 (planar), 3, or ``AXI``: the sphere as rings in the (r, z) half-plane (sph/axisymmetric.py),
+whose physical dimension d is 3.
 """
 import math
 
@@ -21,11 +24,27 @@ SIGMA = 0.072
 RADIUS = 1.0e-3
 SMOOTHING_RATIO = 1.3
 SOUND_SPEED_FACTOR = 10.0
+AXI = "axi"
+
+
+def space_dim(dim):
+    """The physical dimension of the drop: 3 for the axisymmetric rings."""
+    return 3 if dim == AXI else dim
+
+
+def lattice_drop(dim, dx, radius=RADIUS):
+    """(positions, share of the mass) of a lattice drop of ``radius`` centred at the origin: the ball's
+    lattice points with equal shares, or for AXI those with r > 0 with shares proportional to r (rings)."""
+    x = lattice_in_ball(2.0 * radius, dx, 2 if dim == AXI else dim, centre=[0.0] * (2 if dim == AXI else dim))
+    if dim != AXI:
+        return x, np.full(x.shape[0], 1.0 / x.shape[0])
+    x = x[x[:, 0] > 0.0]
+    return x, x[:, 0] / x[:, 0].sum()
 
 
 def capillary_speed(dim):
     """sqrt(sigma (d - 1) / (rho R)), m/s."""
-    return math.sqrt(SIGMA * (dim - 1) / (RHO * RADIUS))
+    return math.sqrt(SIGMA * (space_dim(dim) - 1) / (RHO * RADIUS))
 
 
 def viscous_time(mu):
@@ -35,11 +54,11 @@ def viscous_time(mu):
 
 def laplace_jump(dim, radius=RADIUS):
     """Young-Laplace pressure jump sigma (d - 1) / R, Pa."""
-    return SIGMA * (dim - 1) / radius
+    return SIGMA * (space_dim(dim) - 1) / radius
 
 
 def volume_radius(dim, volume):
-    """Radius (m) of the circle (2-D, volume per unit depth) or sphere (3-D) of ``volume``."""
+    """Radius (m) of the circle (2-D, volume per unit depth) or sphere (3-D, AXI) of ``volume``."""
     return math.sqrt(volume / math.pi) if dim == 2 else (3.0 * volume / (4.0 * math.pi)) ** (1.0 / 3.0)
 
 
@@ -51,15 +70,16 @@ def free_drop(dim, radius_over_dx, mu, velocity=None, sound_speed_factor=SOUND_S
     the corrected pressure force of sph/gradient_correction.py on. Returns (state, prm).
     """
     dx = RADIUS / radius_over_dx
-    x = lattice_in_ball(2.0 * RADIUS, dx, dim, centre=[0.0] * dim)
-    n = x.shape[0]
+    x, share = lattice_drop(dim, dx)
+    n, grid_dim = x.shape
     volume = math.pi * RADIUS ** 2 if dim == 2 else 4.0 / 3.0 * math.pi * RADIUS ** 3
-    prm = make_params(dim, DEFAULT_KERNEL, dx, SMOOTHING_RATIO, RHO, sound_speed_factor * capillary_speed(dim),
-                      mu=mu, delta=0.1, shift=4.0, sigma=SIGMA, pressure_correction=pressure_correction)
+    prm = make_params(grid_dim, DEFAULT_KERNEL, dx, SMOOTHING_RATIO, RHO, sound_speed_factor * capillary_speed(dim),
+                      mu=mu, delta=0.1, shift=4.0, sigma=SIGMA, pressure_correction=pressure_correction,
+                      axisymmetric=dim == AXI)
     rho = density(prm.eos, laplace_jump(dim), prm.rho0, prm.c0, prm.gamma, prm.p_back)
     v = np.zeros_like(x) if velocity is None else velocity(x)
-    state = ParticleState(x=x, v=v, rho=np.full(n, rho), m=np.full(n, RHO * volume / n), ids=np.arange(n),
-                          wall_x=np.zeros((0, dim)), wall_v=np.zeros((0, dim)), wall_volume=dx ** dim)
+    state = ParticleState(x=x, v=v, rho=np.full(n, rho), m=RHO * volume * share, ids=np.arange(n),
+                          wall_x=np.zeros((0, grid_dim)), wall_v=np.zeros((0, grid_dim)), wall_volume=dx ** grid_dim)
     return state, prm
 
 

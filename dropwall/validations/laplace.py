@@ -21,13 +21,14 @@ import numpy as np
 
 from ..sph.integrator import Integrator
 from .common import advance, figure, finish
-from .drops import SIGMA, free_drop, free_drop_in_gas, laplace_jump, viscous_time, volume_radius
+from .drops import AXI, SIGMA, free_drop, free_drop_in_gas, laplace_jump, viscous_time, volume_radius
 
-TOLERANCE = 0.05
+TOLERANCE = {2: 0.05, 3: 0.05, AXI: 0.02}     # issue 3 (planar, 3-D); issue 17 (axisymmetric)
 SETTLE_VISCOUS_TIMES = 1.5
-VISCOSITY = {2: 0.05, 3: 0.1}
-RESOLUTION = {2: 20, 3: 20}
-QUICK_RESOLUTION = {2: 10, 3: 8}
+VISCOSITY = {2: 0.05, 3: 0.1, AXI: 0.1}
+RESOLUTION = {2: 20, 3: 20, AXI: 20}
+QUICK_RESOLUTION = {2: 10, 3: 8, AXI: 10}
+LADDER = {AXI: (10, 20, 40)}        # R/dx of the convergence table (the validated one included)
 GAS_DENSITY_RATIO = 1000.0
 GAS_VISCOSITY_RATIO = 50.0
 GAS_SETTLE_VISCOUS_TIMES = 0.2
@@ -51,6 +52,8 @@ def settle(dim, radius_over_dx, gas=False):
         p = integ.pressure(s)
         liquid = s.liquid()
         centre = np.average(s.x[liquid], axis=0, weights=s.m[liquid])
+        if dim == AXI:
+            centre[0] = 0.0                        # the rings' centre is on the axis
         radius = volume_radius(dim, float(np.sum(s.m[liquid] / s.rho[liquid])))
         r = np.linalg.norm(s.x - centre, axis=1)
         inner = liquid & (r < 0.5 * radius)
@@ -74,22 +77,28 @@ def settle(dim, radius_over_dx, gas=False):
 
 
 def run_dim(dim, quick=False, gas=False, out="."):
-    res = settle(dim, (QUICK_RESOLUTION if quick else RESOLUTION)[dim], gas)
-    name = f"laplace-{dim}d" + ("-gas" if gas else "")
-    passed = res["error"] <= TOLERANCE and (not gas or res["gas_particles_inside_drop_max"] == 0)
+    resolution = (QUICK_RESOLUTION if quick else RESOLUTION)[dim]
+    res = settle(dim, resolution, gas)
+    if not quick and dim in LADDER:
+        keys = ("radius_over_dx", "pressure_over_laplace", "capillary_number", "particles", "steps", "wall_time_s")
+        res["ladder"] = [{k: rung[k] for k in keys}
+                         for rung in (res if r == resolution else settle(dim, r) for r in LADDER[dim])]
+    name = "laplace-" + ("axi" if dim == AXI else f"{dim}d") + ("-gas" if gas else "")
+    tolerance = TOLERANCE[dim]
+    passed = res["error"] <= tolerance and (not gas or res["gas_particles_inside_drop_max"] == 0)
 
     def plot(path):
         with figure(path) as ax:
             ax.plot(np.array(res["history"]["t_s"]) * 1e3, res["history"]["pressure_over_laplace"])
             ax.axhline(1.0, color="k", lw=0.8)
-            ax.axhspan(1 - TOLERANCE, 1 + TOLERANCE, color="g", alpha=0.1, label="+-5 %")
+            ax.axhspan(1 - tolerance, 1 + tolerance, color="g", alpha=0.1, label=f"+-{100 * tolerance:g} %")
             ax.set_xlabel("t (ms)")
             ax.set_ylabel("(p_inside - p_outside) / (sigma (d-1)/R)")
             ax.set_title(f"{name}, R/dx = {res['radius_over_dx']}: {res['pressure_over_laplace']:.3f}, "
                          f"Ca = {res['capillary_number']:.1e}", fontsize=9)
             ax.legend()
 
-    criterion = f"relative error <= {TOLERANCE:g}" + (", no gas particle inside the drop" if gas else "")
+    criterion = f"relative error <= {tolerance:g}" + (", no gas particle inside the drop" if gas else "")
     return finish(name, quick, "pressure jump / (sigma (d-1) / R)", res["pressure_over_laplace"], 1.0,
                   res["error"], "relative", passed, criterion,
                   res["particles"], res["steps"], res["wall_time_s"],
@@ -101,6 +110,9 @@ LAPLACE_2D = SimpleNamespace(SUMMARY="resting free drop (2-D): inside pressure v
                              run=lambda quick=False, out=".": run_dim(2, quick, out=out))
 LAPLACE_3D = SimpleNamespace(SUMMARY="resting free drop (3-D): inside pressure vs 2 sigma/R within 5 %, spurious Ca",
                              run=lambda quick=False, out=".": run_dim(3, quick, out=out))
+LAPLACE_AXI = SimpleNamespace(SUMMARY="resting free drop (axisymmetric): inside pressure vs 2 sigma/R within 2 %, "
+                                      "spurious Ca, ladder R/dx = 10, 20, 40",
+                              run=lambda quick=False, out=".": run_dim(AXI, quick, out=out))
 LAPLACE_2D_GAS = SimpleNamespace(SUMMARY="resting drop in gas particles (2-D, density ratio 1000): pressure jump vs "
                                          "sigma/R within 5 %, no gas inside the drop",
                                  run=lambda quick=False, out=".": run_dim(2, quick, gas=True, out=out))

@@ -26,27 +26,31 @@ import numpy as np
 from scipy.optimize import curve_fit
 
 from .common import advance, figure, finish
-from .drops import RADIUS, RHO, SIGMA, free_drop
+from .drops import AXI, RADIUS, RHO, SIGMA, free_drop
 
 TOLERANCE = 0.05
 VISCOSITY = 1.0e-3
 AMPLITUDE = 0.05          # a / omega
 PERIODS = 2.5
 SOUND_SPEED_FACTOR = 20.0
-RESOLUTION = {2: 20, 3: 15}
-QUICK_RESOLUTION = {2: 10, 3: 8}
-LADDER = {2: (10, 20, 30, 40), 3: (8, 15)}      # R/dx of the convergence table (the validated one included)
+RESOLUTION = {2: 20, 3: 15, AXI: 20}
+QUICK_RESOLUTION = {2: 10, 3: 8, AXI: 10}
+LADDER = {2: (10, 20, 30, 40), 3: (8, 15), AXI: (10, 20, 40)}   # R/dx of the convergence table (validated one included)
+TOLERANCE_BY_DIM = {2: TOLERANCE, 3: TOLERANCE, AXI: 0.03}      # issue 3 (planar, 3-D); issue 17 (axisymmetric)
 
 
 def rayleigh_omega(dim):
     """Angular frequency (rad/s) of mode 2 of an inviscid drop of radius RADIUS."""
-    factor = 6.0 if dim == 2 else 8.0
+    factor = 6.0 if dim == 2 else 8.0             # AXI: the sphere
     return math.sqrt(factor * SIGMA / (RHO * RADIUS ** 3))
 
 
 def deformation(x, m, dim):
-    """The mode-2 moment (kg m^2): sum m (x^2 - y^2) in 2-D, sum m (z^2 - (x^2 + y^2) / 2) in 3-D."""
+    """The mode-2 moment (kg m^2): sum m (x^2 - y^2) in 2-D, sum m (z^2 - (x^2 + y^2) / 2) in 3-D, and
+    sum m (z^2 - r^2 / 2) for AXI (x = (r, z), m the ring masses)."""
     c = np.average(x, axis=0, weights=m)
+    if dim == AXI:
+        return float(np.sum(m * ((x[:, 1] - c[1]) ** 2 - 0.5 * x[:, 0] ** 2)))
     d = x - c
     if dim == 2:
         return float(np.sum(m * (d[:, 0] ** 2 - d[:, 1] ** 2)))
@@ -71,6 +75,8 @@ def oscillate(dim, radius_over_dx, pressure_correction=False):
     a = AMPLITUDE * omega
     if dim == 2:
         field = lambda x: np.column_stack([a * x[:, 0], -a * x[:, 1]])
+    elif dim == AXI:
+        field = lambda x: np.column_stack([-0.5 * a * x[:, 0], a * x[:, 1]])
     else:
         field = lambda x: np.column_stack([-0.5 * a * x[:, 0], -0.5 * a * x[:, 1], a * x[:, 2]])
     state, prm = free_drop(dim, radius_over_dx, VISCOSITY, velocity=field, sound_speed_factor=SOUND_SPEED_FACTOR,
@@ -112,12 +118,14 @@ def run_dim(dim, quick=False, out="."):
                     label="inviscid linear theory (phase)")
             ax.set_xlabel("t (ms)")
             ax.set_ylabel("mode-2 moment (normalised)")
-            ax.set_title(f"oscillation {dim}-D, R/dx = {res['radius_over_dx']}: T = {res['period_s'] * 1e3:.3f} ms "
+            ax.set_title(f"oscillation {label}, R/dx = {res['radius_over_dx']}: T = {res['period_s'] * 1e3:.3f} ms "
                          f"vs {res['period_ref_s'] * 1e3:.3f} ms ({100 * res['error']:.1f} %)", fontsize=9)
             ax.legend(fontsize=8)
 
-    return finish(f"oscillation-{dim}d", quick, "mode-2 period (s)", res["period_s"], res["period_ref_s"],
-                  res["error"], "relative", bool(res["error"] <= TOLERANCE), f"relative error <= {TOLERANCE:g}",
+    tolerance = TOLERANCE_BY_DIM[dim]
+    label = "axi" if dim == AXI else f"{dim}d"
+    return finish(f"oscillation-{label}", quick, "mode-2 period (s)", res["period_s"], res["period_ref_s"],
+                  res["error"], "relative", bool(res["error"] <= tolerance), f"relative error <= {tolerance:g}",
                   res["particles"], res["steps"], res["wall_time_s"],
                   extra={k: v for k, v in res.items() if k not in ("particles", "steps", "wall_time_s", "error",
                                                                   "period_s", "period_ref_s")},
@@ -126,5 +134,8 @@ def run_dim(dim, quick=False, out="."):
 
 OSCILLATION_2D = SimpleNamespace(SUMMARY="mode-2 oscillation of a free drop (2-D): period vs Lamb within 5 %",
                                  run=lambda quick=False, out=".": run_dim(2, quick, out=out))
+OSCILLATION_AXI = SimpleNamespace(SUMMARY="mode-2 oscillation of a free drop (axisymmetric): period vs Rayleigh "
+                                          "within 3 %, ladder R/dx = 10, 20, 40",
+                                  run=lambda quick=False, out=".": run_dim(AXI, quick, out=out))
 OSCILLATION_3D = SimpleNamespace(SUMMARY="mode-2 oscillation of a free drop (3-D): period vs Rayleigh within 5 %",
                                  run=lambda quick=False, out=".": run_dim(3, quick, out=out))
