@@ -122,7 +122,10 @@ def _validate(args):
         return 0
     if args.name not in REGISTRY:
         return _fail(f"validate {args.name!r}: unknown; allowed: {', '.join(REGISTRY)}", EXIT_INPUT)
-    result = REGISTRY[args.name].run(quick=args.quick, out=args.out)
+    try:
+        result = REGISTRY[args.name].run(quick=args.quick, out=args.out)
+    except SimulationUnstable as err:
+        return _fail(f"validate {args.name}: failed, the simulation did not hold: {err}", EXIT_UNSTABLE)
     print(json.dumps({k: result[k] for k in ("name", "metric", "value", "reference", "error", "error_kind",
                                              "passed", "wall_time_s")}, indent=2))
     return 1 if result["passed"] is False else 0    # None: no criterion set for this validation yet

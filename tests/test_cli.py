@@ -7,6 +7,7 @@ import pytest
 
 from dropwall import cli, fluids, materials
 from dropwall.paths import CASES
+from dropwall.sph.state import SimulationUnstable
 from dropwall.validations import REGISTRY
 from dropwall.validations.common import finish
 
@@ -68,6 +69,15 @@ def test_validate_writes_under_out(tmp_path, monkeypatch):
     assert (tmp_path / "elsewhere" / "validation" / "results" / "stub-quick.json").is_file()
     assert cli.main(["validate", "stub"]) == 0
     assert (tmp_path / "validation" / "results" / "stub.json").is_file()
+
+
+def test_validate_that_breaks_down_says_why_without_a_traceback(monkeypatch, capsys):
+    def run(quick, out):
+        raise SimulationUnstable("non-positive density", 12, 3e-3, "1 particle(s) reached rho <= 0")
+    monkeypatch.setitem(REGISTRY, "stub", SimpleNamespace(SUMMARY="a stand-in", run=run))
+    assert cli.main(["validate", "stub"]) == cli.EXIT_UNSTABLE
+    err = capsys.readouterr().err
+    assert "validate stub: failed" in err and "non-positive density" in err and "step 12" in err
 
 
 def test_fluid_without_matplotlib_prints_the_table_and_says_why_there_is_no_plot(tmp_path, monkeypatch, capsys):
