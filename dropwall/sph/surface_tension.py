@@ -325,6 +325,8 @@ def surface_tension_acceleration(x, m, rho, sigma, normal, wall_gap, wall_dir, f
             kappa = max(-2.0 * MAX_CURVATURE_H / h, min(2.0 * MAX_CURVATURE_H / h, kappa))
         curvature[a] = kappa
         scale = sigma[a] * kappa * mag / (coverage * rho[a] * fn)
+        if prm.axisymmetric:
+            scale *= ring_surface_ratio(xa[0], f0 / fn, prm)
         acc[a, 0] += scale * f0
         acc[a, 1] += scale * f1
         if dim == 3:
@@ -351,6 +353,16 @@ def azimuthal_curvature(r_centre, n_r, kappa_meridional, prm):
     if r >= width:
         return -n_r / r
     return (1.0 - r / width) * kappa_meridional - n_r / width
+
+
+@njit(cache=True, inline="always")
+def ring_surface_ratio(r_centre, n_r, prm):
+    """Axisymmetric: the surface a ring stands for lies half a spacing outside its centre along the
+    outward normal, at radius r_edge = r_centre - n_r dx / 2, so its area is 2 pi r_edge l while its mass
+    is 2 pi r_centre rho A: the planar surface force per unit mass takes the factor r_edge / r_centre
+    (1 + dx / 2R on the equator of a drop of radius R, 1 at its poles)."""
+    r = abs(r_centre)
+    return max(r - n_r * SURFACE_OFFSET * prm.dx, 0.0) / r
 
 
 @njit(cache=True, inline="always")
