@@ -24,7 +24,11 @@ What the planar operators miss in cylindrical coordinates is added per particle 
   completeness (1 inside the liquid, about 1/2 at a free surface), so both hoop terms are weighted by
   Gamma (over its lattice value): the continuum p / (rho r) assumes a full support, and at a surface
   crossing the axis (a drop's pole) it left an outward push of (1 - Gamma) p / (rho r) along the
-  surface, 1,300 m/s^2 on the pole particle of a resting drop of R = 1 mm at R/dx = 20;
+  surface, 1,300 m/s^2 on the pole particle of a resting drop of R = 1 mm at R/dx = 20. Under tension
+  (p < 0) the pressure's share is left out (p clipped at 0 in it): a ring's energy then falls as it
+  shrinks, so the hoop term pulls it into the axis as 1/r, and at 24 per D0 the default impact's
+  particles at the axis under the drop bounced off it at twice the impact speed until the run broke
+  down at 1.8 ms (with the clip it ran to 6.9 ms, where the lamella's rim went through the wall);
 * laminar viscosity, (mu / rho) (lap u - u_r / r^2 e_r) with the cylindrical Laplacian
   lap f = f_rr + f_zz + f_r / r: the planar Morris operator gives f_rr + f_zz, the hoop part adds
   (mu / rho) (du/dr / r - u_r / r^2 e_r), du/dr from the kernel-gradient-corrected SPH gradient
@@ -166,8 +170,9 @@ def hoop_rates(n, x, v, rho, p, m_planar, mu, xw, vw, mw, rhow, ff_start, ff, fw
         dur_dr = (m11 * s_r0 - m01 * s_r1) / det if regular else 0.0
         duz_dr = (m11 * s_z0 - m01 * s_z1) / det if regular else 0.0
         cover = min(sums[3] / prm.kernel_sum_lattice, 1.0)
-        p_rho2 = p[a] / (rho[a] * rho[a])
-        acc[a, 0] += -p_rho2 * sums[0] + cover * p[a] / (rho[a] * r_a)
+        p_hoop = max(p[a], 0.0)
+        p_rho2 = p_hoop / (rho[a] * rho[a])
+        acc[a, 0] += -p_rho2 * sums[0] + cover * p_hoop / (rho[a] * r_a)
         acc[a, 1] += -p_rho2 * sums[1]
         drho[a] += sums[2] - cover * rho[a] * v[a, 0] / r_a
         if not viscous or not regular:
