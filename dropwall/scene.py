@@ -209,7 +209,7 @@ def impact_scene(case):
         notes.append("isothermal run: wall.temperature is recorded but heat transfer is off")
     if axisymmetric:
         notes.append("axisymmetric (experimental, not yet validated against the impact references; above 20 "
-                     "particles per D0 the default impact stops within 2 ms, the lamella's rings crowding the wall: "
+                     "particles per D0 the default impact stops before 8 ms, the lamella's rings crowding the wall: "
                      "docs/method/axisymmetric.md): rings about the drop's axis, so nothing that breaks the symmetry "
                      "(fingers, crown splash, azimuthal break-up) can form; use numerics.dimension = 3 for those")
     if num.dimension == 2:
