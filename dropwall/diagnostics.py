@@ -7,7 +7,8 @@ Definitions (DESIGN.md Sec. 7), for positions in the wall frame (wall plane z = 
   into fragments that still wet the wall (secondary droplets that land back on the wall count too);
 * ``beta`` (contact spread factor) = D/D0 with D the wetted diameter: in 3-D twice the largest
   wall-parallel distance of a contact particle from the contact patch's centroid, in 2-D the width of
-  the contact patch, axisymmetric (x[:, 0] = r) twice the largest radius; plus one spacing (a particle stands for dx of liquid, centre to edge dx/2 each side);
+  the contact patch, axisymmetric (x[:, 0] = r) twice the largest radius; plus one spacing (a particle
+  stands for dx of liquid, centre to edge dx/2 each side);
 * ``beta_body`` = the same for the contact particles of the main body alone (fragments left out), the
   quantity an interface-capturing code's contact radius follows as long as its lamella stays whole,
   so ``beta_body <= beta``;

@@ -12,7 +12,7 @@ from dropwall.sph.axisymmetric import AxisGhosts, reflect_across_axis
 from dropwall.sph.integrator import Integrator
 from dropwall.sph.params import make_params
 from dropwall.sph.state import ParticleState
-from dropwall.sph.surface_tension import azimuthal_curvature, ring_surface_ratio
+from dropwall.sph.surface_tension import azimuthal_curvature, ring_surface_radius
 
 DX = 1.0e-4
 RHO0 = 1000.0
@@ -106,14 +106,15 @@ def test_azimuthal_curvature_of_a_sphere(r_over_h):
     r_edge = r_over_h * prm.h
     n_r = -r_edge / radius                                       # inward unit normal's radial part
     r_centre = r_edge + n_r * 0.5 * DX                            # the particle sits dx/2 inside the surface
-    assert azimuthal_curvature(r_centre, n_r, 1.0 / radius, prm) == pytest.approx(1.0 / radius, rel=1e-12)
+    assert ring_surface_radius(r_centre, n_r, prm) == pytest.approx(r_edge, rel=1e-12, abs=1e-18)
+    assert azimuthal_curvature(r_edge, n_r, 1.0 / radius, prm) == pytest.approx(1.0 / radius, rel=1e-12)
 
 
 @pytest.mark.parametrize("n_r, ratio", [(-1.0, 1.0 + 0.5 / 20.0), (0.0, 1.0), (0.6, 1.0 - 0.3 / 20.0)])
 def test_ring_surface_lies_half_a_spacing_out_along_the_normal(n_r, ratio):
     """A ring at r = 20 dx: its surface is at r - n_r dx/2 (equator of a drop: n_r = -1; pole: 0)."""
     prm = make_params(2, "hyperbolic", DX, 1.3, RHO0, 10.0, sigma=0.07, axisymmetric=True)
-    assert ring_surface_ratio(20.0 * DX, n_r, prm) == pytest.approx(ratio, rel=1e-12)
+    assert ring_surface_radius(20.0 * DX, n_r, prm) / (20.0 * DX) == pytest.approx(ratio, rel=1e-12)
 
 
 def test_a_particle_across_the_axis_is_reflected():

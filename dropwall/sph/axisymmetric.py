@@ -13,8 +13,9 @@ What the planar operators miss in cylindrical coordinates is added per particle 
   with eta = 2 pi r rho = sum_b m_b W_ab (ring masses): the particle's own terms weigh neighbour b by
   m_b / (2 pi r_a) = m~_b r_b / r_a instead of m~_b, and the hoop terms appear,
 
-      d rho_a/dt = sum_b m~_b (r_b / r_a) u_ab . grad_a W_ab - rho_a u_r,a / r_a,
-      d u_a/dt = -sum_b m~_b (p_b / rho_b^2 + (r_b / r_a) p_a / rho_a^2) grad_a W_ab + p_a / (rho_a r_a) e_r.
+      d rho_a/dt = sum_b m~_b (r_b / r_a) u_ab . grad_a W_ab - Gamma_a rho_a u_r,a / r_a,
+      d u_a/dt = -sum_b m~_b (p_b / rho_b^2 + (r_b / r_a) p_a / rho_a^2) grad_a W_ab + Gamma_a p_a / (rho_a r_a) e_r
+      (Gamma_a = 1 in the continuum, see below).
 
   The planar loop computes them with m~_b; the difference, sum_b m~_b ((r_b - r_a) / r_a)(...), is
   added here, over fluid and wall neighbours. (The plain planar pair with m~_b is -(1/rho) grad p as
@@ -109,17 +110,19 @@ def fill_planar_masses(m, x, out, source):
 def _ring_weight_share(prm, r_a, d0, d1, w_planar, rho_b, u0, u1, sums):
     """Add neighbour b's (r_b - r_a) / r_a share (``d0`` = r_a - r_b, ``d1`` = z_a - z_b, ``w_planar`` its
     planar mass or the wall's, ``u`` = u_a - u_b) to sums = (pressure x, pressure z, continuity), and its
-    kernel sum V_b W_ab to sums[3]."""
+    kernel sum V_b W_ab to sums[3]; returns (dW/dq, h r) for the caller's gradient ((0, 1) beyond the support)."""
     r2 = d0 * d0 + d1 * d1
     if r2 >= (2.0 * prm.h) ** 2 or r2 == 0.0:
-        return
+        return 0.0, 1.0
     r = math.sqrt(r2)
-    fab = kernel_dwdq(prm.kernel, r / prm.h, prm.kernel_norm) / (prm.h * r) * prm.grad_lattice
+    dwdq = kernel_dwdq(prm.kernel, r / prm.h, prm.kernel_norm)
+    fab = dwdq / (prm.h * r) * prm.grad_lattice
     weight = -w_planar * d0 / r_a * fab
     sums[0] += weight * d0
     sums[1] += weight * d1
     sums[2] += weight * (u0 * d0 + u1 * d1)
     sums[3] += w_planar / rho_b * kernel_value(prm.kernel, r / prm.h, prm.kernel_norm)
+    return dwdq, prm.h * r
 
 
 @njit(parallel=True, cache=True)
@@ -129,33 +132,23 @@ def hoop_rates(n, x, v, rho, p, m_planar, mu, xw, vw, mw, rhow, ff_start, ff, fw
     extended arrays (ghosts after the first n) that the lists ``ff_start``, ``ff`` index; ``xw``, ``vw``,
     ``mw`` (kg/m) the wall particles' positions, velocities and planar masses, ``fw_start``, ``fw`` the
     fluid-wall lists."""
-    h = prm.h
-    reach2 = (2.0 * h) ** 2
     viscous = prm.mu > 0.0
     for a in prange(n):
         r_a = abs(x[a, 0])     # a particle may be across the axis at a mid-step; reflected at its end
         sums = np.zeros(4)
         sums[3] = m_planar[a] / rho[a] * kernel_value(prm.kernel, 0.0, prm.kernel_norm)
-        for k in range(ff_start[a], ff_start[a + 1]):
-            b = ff[k]
-            _ring_weight_share(prm, r_a, x[a, 0] - x[b, 0], x[a, 1] - x[b, 1], m_planar[b], rho[b],
-                               v[a, 0] - v[b, 0], v[a, 1] - v[b, 1], sums)
-        for k in range(fw_start[a], fw_start[a + 1]):
-            b = fw[k]
-            _ring_weight_share(prm, r_a, x[a, 0] - xw[b, 0], x[a, 1] - xw[b, 1], mw[b], rhow[b], v[a, 0] - vw[b, 0],
-                               v[a, 1] - vw[b, 1], sums)
-        # corrected gradient of u_r and u_z: M g = s with M_ij = -sum V_b x_i x_j fab, s = sum V_b (u_b - u_a) x fab
+        # and the corrected gradient of u_r and u_z: M g = s, M_ij = -sum V_b x_i x_j fab, s = sum V_b (u_b - u_a) x fab
         m00 = m01 = m11 = 0.0
         s_r0 = s_r1 = s_z0 = s_z1 = 0.0
         for k in range(ff_start[a], ff_start[a + 1]):
             b = ff[k]
             d0 = x[a, 0] - x[b, 0]
             d1 = x[a, 1] - x[b, 1]
-            r2 = d0 * d0 + d1 * d1
-            if r2 >= reach2 or r2 == 0.0:
+            dwdq, hr = _ring_weight_share(prm, r_a, d0, d1, m_planar[b], rho[b], v[a, 0] - v[b, 0],
+                                          v[a, 1] - v[b, 1], sums)
+            if dwdq == 0.0:
                 continue
-            r = math.sqrt(r2)
-            w = m_planar[b] / rho[b] * kernel_dwdq(prm.kernel, r / h, prm.kernel_norm) / (h * r)
+            w = m_planar[b] / rho[b] * dwdq / hr
             m00 -= w * d0 * d0
             m01 -= w * d0 * d1
             m11 -= w * d1 * d1
@@ -165,6 +158,10 @@ def hoop_rates(n, x, v, rho, p, m_planar, mu, xw, vw, mw, rhow, ff_start, ff, fw
             s_r1 += w * du_r * d1
             s_z0 += w * du_z * d0
             s_z1 += w * du_z * d1
+        for k in range(fw_start[a], fw_start[a + 1]):
+            b = fw[k]
+            _ring_weight_share(prm, r_a, x[a, 0] - xw[b, 0], x[a, 1] - xw[b, 1], mw[b], rhow[b], v[a, 0] - vw[b, 0],
+                               v[a, 1] - vw[b, 1], sums)
         det = m00 * m11 - m01 * m01
         regular = det > 1e-12 * (m00 * m11 + 1e-300)
         dur_dr = (m11 * s_r0 - m01 * s_r1) / det if regular else 0.0

@@ -103,7 +103,8 @@ def viscous_lattice_factor(kernel, dim, smoothing_ratio):
 
 def kernel_sum_lattice(kernel, dim, smoothing_ratio):
     """sum_b V_b W_ab (self included) on the initial square/cubic lattice, dx = 1: the kernel's
-    completeness there (1 in the continuum; 1.0 +- 0.01 at h = 1.3 dx)."""
+    completeness there (1 in the continuum; in 2-D at h = 1.3 dx 1.010 for the Wendland C2 kernel, 1.000
+    for the cubic spline, 1.065 for the hyperbolic kernel)."""
     pts, r, _ = _lattice_neighbourhood(kernel, dim, smoothing_ratio)
     norm = kernel_norm(kernel, dim, smoothing_ratio)
     return float(kernel_value(kernel, 0.0, norm) + sum(kernel_value(kernel, q, norm) for q in r / smoothing_ratio))

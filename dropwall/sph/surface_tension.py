@@ -321,12 +321,13 @@ def surface_tension_acceleration(x, m, rho, sigma, normal, wall_gap, wall_dir, f
         f2 = n2 - g1 * s2 - g2 * u2
         fn = math.sqrt(f0 * f0 + f1 * f1 + f2 * f2)
         if prm.axisymmetric:
-            kappa += azimuthal_curvature(xa[0], f0 / fn, kappa, prm)
+            r_edge = ring_surface_radius(xa[0], f0 / fn, prm)
+            kappa += azimuthal_curvature(r_edge, f0 / fn, kappa, prm)
             kappa = max(-2.0 * MAX_CURVATURE_H / h, min(2.0 * MAX_CURVATURE_H / h, kappa))
         curvature[a] = kappa
         scale = sigma[a] * kappa * mag / (coverage * rho[a] * fn)
-        if prm.axisymmetric:
-            scale *= ring_surface_ratio(xa[0], f0 / fn, prm)
+        if prm.axisymmetric:     # the ring's surface is at r_edge, its mass at r (ring_surface_radius)
+            scale *= r_edge / abs(xa[0])
         acc[a, 0] += scale * f0
         acc[a, 1] += scale * f1
         if dim == 3:
@@ -334,10 +335,10 @@ def surface_tension_acceleration(x, m, rho, sigma, normal, wall_gap, wall_dir, f
 
 
 @njit(cache=True, inline="always")
-def azimuthal_curvature(r_centre, n_r, kappa_meridional, prm):
+def azimuthal_curvature(r, n_r, kappa_meridional, prm):
     """The second principal curvature (1/m, > 0 on a convex drop) of a surface of revolution about the z
-    axis, at the surface point half a spacing outside a surface particle at radius ``r_centre`` (m) of
-    inward unit normal with radial component ``n_r``: -n_r / r at the surface's radius r (for a sphere
+    axis at radius ``r`` (m; ring_surface_radius) where its inward unit normal has the radial component
+    ``n_r``: -n_r / r (for a sphere
     of radius R, n_r = -r / R and the curvature is 1 / R; Kralchevsky & Nagayama 2001, Particles at
     Fluid Interfaces and Membranes, Eq. (2.20)).
 
@@ -348,7 +349,6 @@ def azimuthal_curvature(r_centre, n_r, kappa_meridional, prm):
     drop at water's viscosity (R/dx = 20) the largest speed after 1.4 ms was 0.42, 0.11 and 0.10 m/s
     with w = h, 3 h and 4 h (w = 2 h broke down at 1.3 ms; planar 2-D: 0.05 m/s), the pole's particles
     carrying the noise."""
-    r = max(r_centre - n_r * SURFACE_OFFSET * prm.dx, 0.0)
     width = AXIS_BLEND_H * prm.h
     if r >= width:
         return -n_r / r
@@ -356,13 +356,13 @@ def azimuthal_curvature(r_centre, n_r, kappa_meridional, prm):
 
 
 @njit(cache=True, inline="always")
-def ring_surface_ratio(r_centre, n_r, prm):
-    """Axisymmetric: the surface a ring stands for lies half a spacing outside its centre along the
-    outward normal, at radius r_edge = r_centre - n_r dx / 2, so its area is 2 pi r_edge l while its mass
-    is 2 pi r_centre rho A: the planar surface force per unit mass takes the factor r_edge / r_centre
-    (1 + dx / 2R on the equator of a drop of radius R, 1 at its poles)."""
-    r = abs(r_centre)
-    return max(r - n_r * SURFACE_OFFSET * prm.dx, 0.0) / r
+def ring_surface_radius(r_centre, n_r, prm):
+    """Axisymmetric: the radius (m) of the surface a ring at ``r_centre`` stands for, half a spacing outside
+    its centre along the outward normal (inward unit normal's radial part ``n_r``): r_edge = r_centre -
+    n_r dx / 2. Its area is 2 pi r_edge l while its mass is 2 pi r_centre rho A, so the planar surface
+    force per unit mass takes the factor r_edge / r_centre (1 + dx / 2R on the equator of a drop of
+    radius R, 1 at its poles)."""
+    return max(abs(r_centre) - n_r * SURFACE_OFFSET * prm.dx, 0.0)
 
 
 @njit(cache=True, inline="always")

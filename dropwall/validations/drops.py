@@ -32,6 +32,11 @@ def space_dim(dim):
     return 3 if dim == AXI else dim
 
 
+def geometry_label(dim):
+    """'2d', '3d' or 'axi', as in the validation names."""
+    return "axi" if dim == AXI else f"{dim}d"
+
+
 def lattice_drop(dim, dx, radius=RADIUS):
     """(positions, share of the mass) of a lattice drop of ``radius`` centred at the origin: the ball's
     lattice points with equal shares, or for AXI those with r > 0 with shares proportional to r (rings)."""

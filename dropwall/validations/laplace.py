@@ -21,7 +21,7 @@ import numpy as np
 
 from ..sph.integrator import Integrator
 from .common import advance, figure, finish
-from .drops import AXI, SIGMA, free_drop, free_drop_in_gas, laplace_jump, viscous_time, volume_radius
+from .drops import AXI, SIGMA, free_drop, geometry_label, free_drop_in_gas, laplace_jump, viscous_time, volume_radius
 
 TOLERANCE = {2: 0.05, 3: 0.05, AXI: 0.02}     # issue 3 (planar, 3-D); issue 17 (axisymmetric)
 SETTLE_VISCOUS_TIMES = 1.5
@@ -83,7 +83,7 @@ def run_dim(dim, quick=False, gas=False, out="."):
         keys = ("radius_over_dx", "pressure_over_laplace", "capillary_number", "particles", "steps", "wall_time_s")
         res["ladder"] = [{k: rung[k] for k in keys}
                          for rung in (res if r == resolution else settle(dim, r) for r in LADDER[dim])]
-    name = "laplace-" + ("axi" if dim == AXI else f"{dim}d") + ("-gas" if gas else "")
+    name = f"laplace-{geometry_label(dim)}" + ("-gas" if gas else "")
     tolerance = TOLERANCE[dim]
     passed = res["error"] <= tolerance and (not gas or res["gas_particles_inside_drop_max"] == 0)
 

@@ -26,7 +26,7 @@ import numpy as np
 from scipy.optimize import curve_fit
 
 from .common import advance, figure, finish
-from .drops import AXI, RADIUS, RHO, SIGMA, free_drop
+from .drops import AXI, RADIUS, RHO, SIGMA, free_drop, geometry_label
 
 TOLERANCE = 0.05
 VISCOSITY = 1.0e-3
@@ -123,7 +123,7 @@ def run_dim(dim, quick=False, out="."):
             ax.legend(fontsize=8)
 
     tolerance = TOLERANCE_BY_DIM[dim]
-    label = "axi" if dim == AXI else f"{dim}d"
+    label = geometry_label(dim)
     return finish(f"oscillation-{label}", quick, "mode-2 period (s)", res["period_s"], res["period_ref_s"],
                   res["error"], "relative", bool(res["error"] <= tolerance), f"relative error <= {tolerance:g}",
                   res["particles"], res["steps"], res["wall_time_s"],
