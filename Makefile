@@ -24,4 +24,5 @@ benchmark: $(VENV)/.installed
 	$(PY) -m pip install -q -e '.[benchmark]'
 	$(VENV)/bin/dropwall bench pair-loop
 	$(VENV)/bin/dropwall bench impact-3d
+	$(VENV)/bin/dropwall bench whole-run --threads 2
 	$(VENV)/bin/dropwall bench elliptical-drop --vs pysph

@@ -87,8 +87,22 @@ def pair_loop(data):
     return "\n".join(lines)
 
 
+def whole_run(data):
+    limit = data["simplest_loop"]
+    lines = ["| scheme | particles | steps | wall time (s) | particle-steps/s | fraction of the simplest loop |",
+             "|---|---|---|---|---|---|"]
+    for r in data["runs"]:
+        lines.append(f"| {r['scheme']} | {r['particles']:,} | {r['steps']:,} | {r['wall_time_s']:.1f} | "
+                     f"{r['particle_steps_per_s']:,.0f} | {r['fraction_of_simplest_loop']:.2f} |")
+    lines.append(f"\nThe simplest loop: {limit['particles']:,} particles, {data['threads']} threads, "
+                 f"{limit['particle_steps_per_s']:,.0f} particle-steps/s. Leapfrog against predictor-corrector: "
+                 f"{data['speedup_leapfrog_vs_predictor_corrector']:.2f} x.")
+    return "\n".join(lines)
+
+
 if __name__ == "__main__":
-    for name, table in (("elliptical-drop", elliptical), ("impact-3d", impact), ("pair-loop", pair_loop)):
+    for name, table in (("elliptical-drop", elliptical), ("impact-3d", impact), ("whole-run", whole_run),
+                        ("pair-loop", pair_loop)):
         data = _load(name)
         if data:
             print(f"### {name}\n\n{table(data)}\n")

@@ -86,8 +86,9 @@ SCHEMA = {
         "wall_pressure": Field("choice", "extrapolated", choices=_const(*WALL_PRESSURES),
                                help="the walls' pressure: as extrapolated from the fluid (Adami et al. 2012), or "
                                     "non-negative, clipped at 0 so that a wall never pulls liquid onto itself"),
-        "time_integration": Field("choice", "predictor-corrector", choices=lambda: list(SCHEMES),
-                                  help="predictor-corrector (two evaluations per step) or leapfrog (one)"),
+        "time_integration": Field("choice", "leapfrog", choices=lambda: list(SCHEMES),
+                                  help="leapfrog (one evaluation of the rates per step) or predictor-corrector "
+                                       "(two); both second order (sph/integrator.py)"),
         "cfl": Field("float", 0.25, low=0.01, high=0.5, low_open=True, help="acoustic CFL number"),
         "domain_radius": Field("float", 4.5, low=1.0, high=20.0, help="wall half-width / D0"),
         "gas_height": Field("float", 2.0, low=1.0, high=10.0, low_open=True,

@@ -38,7 +38,8 @@ def _parser():
                     help="print one JSON object (SI units; null where a branch does not exist)")
     fl.add_argument("--out", default=None, help="plot file (default fluid-NAME.png in the current directory)")
     be = sub.add_parser("bench", help="run a benchmark, write benchmarks/results/NAME.json")
-    be.add_argument("name", help="pair-loop, impact-3d, elliptical-drop, property-lookup, ambient-gas or work-precision")
+    be.add_argument("name", help="pair-loop, impact-3d, whole-run, elliptical-drop, property-lookup, ambient-gas or "
+                                 "work-precision")
     be.add_argument("--threads", type=int, nargs="+", default=None, metavar="N",
                     help="numba thread counts to measure (default: 1 and all cores)")
     be.add_argument("--vs", default=None, metavar="CODE", help="run the peer code side by side (pysph)")

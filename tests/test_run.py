@@ -71,7 +71,7 @@ def test_resume_after_a_kill_reproduces_the_uninterrupted_run(small_2d_case, tmp
 
 
 def test_instability_stops_with_a_diagnosis_and_keeps_the_state(small_2d_case, tmp_path, monkeypatch):
-    original = Integrator._predictor_corrector
+    original = Integrator._leapfrog          # the default scheme
 
     def poisoned(self, state, t_end, lists):
         out = original(self, state, t_end, lists)
@@ -79,7 +79,7 @@ def test_instability_stops_with_a_diagnosis_and_keeps_the_state(small_2d_case, t
             out[3]["v"][0, 0] = np.inf      # the new velocity
         return out
 
-    monkeypatch.setattr(Integrator, "_predictor_corrector", poisoned)
+    monkeypatch.setattr(Integrator, "_leapfrog", poisoned)
     with pytest.raises(SimulationUnstable, match="non-finite velocity"):
         run_case(small_2d_case, tmp_path, progress=False)
     summary = json.loads((tmp_path / "summary.json").read_text())

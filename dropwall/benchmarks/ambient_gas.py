@@ -30,7 +30,7 @@ def one_run(dim, per_diameter, end_time, gas, threads):
                             f"physics.ambient_gas={'true' if gas else 'false'}", *BOX])
     with tempfile.TemporaryDirectory() as out:
         s = run_case(case, out, progress=False)
-    return {"particles": s["particles"], "gas_particles": s["gas_particles"], "steps": s["steps"],
+    return {"time_integration": case.numerics.time_integration, "particles": s["particles"], "gas_particles": s["gas_particles"], "steps": s["steps"],
             "wall_time_s": s["wall_time_s"], "particle_steps_per_s": s["particle_steps_per_s"],
             "beta_max": s["beta_max"], "status": s["status"]}
 
@@ -46,6 +46,7 @@ def run(threads=(2,), quick=False):
                           "free_surface": free, "ambient_gas": gas,
                           "steps_ratio": gas["steps"] / free["steps"],
                           "particles_ratio": gas["particles"] / free["particles"],
-                          "wall_time_ratio": gas["wall_time_s"] / free["wall_time_s"],
+                          # both runs cover the same physical time: this is the cost per ms of it
+                          "cost_ratio_per_physical_time": gas["wall_time_s"] / free["wall_time_s"],
                           "per_particle_step_cost_ratio": free["particle_steps_per_s"] / gas["particle_steps_per_s"]})
     return {"table": table}

@@ -120,15 +120,15 @@ def worker(target, threads, steps, repeats, scheme):
     }
 
 
-def default_case_breakdown(threads, after_contact=1e-3):
-    """The default case as ``dropwall run`` has it (20 per D0, 4.5 D0 wall) from release to
-    ``after_contact`` s after contact: particle-steps/s and the share of each phase, spreading included."""
+def default_case_breakdown(threads, scheme, after_contact=1e-3):
+    """The default case as ``dropwall run`` has it (20 per D0, 4.5 D0 wall) with ``scheme`` from release
+    to ``after_contact`` s after contact: particle-steps/s and the share of each phase, spreading included."""
     import numba
     numba.set_num_threads(threads)
     from dropwall.case import load_case
     from dropwall.run import integrator_for
     from dropwall.scene import impact_scene
-    case = load_case(CASE)
+    case = load_case(CASE, [f"numerics.time_integration={scheme}"])
     scene = impact_scene(case)
     state = scene.state
     integ = integrator_for(case, scene, state)
@@ -187,9 +187,12 @@ def startup():
     return rows
 
 
-def run(threads=(1, 2), quick=False, repeats=3, scheme="predictor-corrector", pair_loop_rows=None):
-    """The scaling table over SIZES for each thread count, the start-up times, and the headline figures."""
+def run(threads=(1, 2), quick=False, repeats=3, scheme=None, pair_loop_rows=None):
+    """The scaling table over SIZES for each thread count, the start-up times, and the headline figures;
+    ``scheme`` None: the case's time integration (the default of numerics.time_integration)."""
+    from dropwall.case import load_case
     from .pair_loop import measure as bare
+    scheme = scheme or load_case(CASE).numerics.time_integration
     sizes = QUICK_SIZES if quick else SIZES
     rows = []
     for t in threads:
@@ -202,7 +205,7 @@ def run(threads=(1, 2), quick=False, repeats=3, scheme="predictor-corrector", pa
     bare_rows = pair_loop_rows or [bare(100_000 if not quick else 20_000, 3, t) for t in threads]
     result = {"what": __doc__.split("\n\n")[0], "case": str(CASE.name), "scheme": scheme, "rows": rows,
               "pair_loop": bare_rows, "startup": startup(),
-              "default_case": None if quick else _in_subprocess(["--default-case", threads[-1]])}
+              "default_case": None if quick else _in_subprocess(["--default-case", threads[-1], scheme])}
     headline = {}
     for t in threads:
         mine = [r for r in rows if r["threads"] == t]
@@ -234,4 +237,4 @@ if __name__ == "__main__":
         target, threads, steps, repeats, scheme = sys.argv[2:7]
         print(json.dumps(worker(int(target), int(threads), int(steps), int(repeats), scheme)))
     elif sys.argv[1] == "--default-case":
-        print(json.dumps(default_case_breakdown(int(sys.argv[2]))))
+        print(json.dumps(default_case_breakdown(int(sys.argv[2]), sys.argv[3])))
