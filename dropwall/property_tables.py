@@ -21,7 +21,8 @@ Accuracy: a table starts at ``points`` nodes (500) and is doubled, up to 16 time
 lookup error at every cell midpoint, measured against CoolProp, is below 5e-4 relative.  The error
 of linear interpolation, (T - T_i)(T_i+1 - T) f''/2, peaks at the midpoint where f'' is nearly
 constant over a cell; the factor two below the 0.1 % requirement covers its variation within a
-cell.  The measured errors are kept in ``PropertyTables.interpolation_error``.
+cell; where a property has a kink inside a cell (found by its second differences) the error is also
+measured across the cells beside it.  The measured errors are kept in ``PropertyTables.interpolation_error``.
 
 Out-of-range policy: a case the property layer cannot represent is refused with a PropertyError
 (pressure at or above p_c, a liquid above T_critical or at or below the triple point, i.e. water
@@ -224,7 +225,7 @@ class PropertyTables:
     """The tables of one (fluid, gas, pressure); see the module docstring for columns and ranges.
 
     fluid, gas: the cards; pressure_Pa: the case pressure; T_sat_K: boiling point at it;
-    interpolation_error: column -> largest relative lookup error found at the cell midpoints;
+    interpolation_error: column -> largest relative lookup error found at the cell midpoints and across the cells beside a kink;
     notes: the warnings issued while building; build_time_s: wall time of the build; from_cache: this
     copy was read from the disk cache (table_cache.py) rather than built.
     """
@@ -378,23 +379,52 @@ def _build(fluid, gas, pressure_Pa, T_gas_max_K, points) -> PropertyTables:
                           time.perf_counter() - start)
 
 
+KINK_RATIO = 3.0      # a node whose |second difference| exceeds this many times its neighbours' median
+KINK_WINDOW = 9       # nodes in that median
+KINK_SAMPLES = 64     # lookups per cell on either side of such a node
+
+
+def _kinked_cells(values):
+    """Indices of the cells beside a kink in any column of ``values`` (columns x nodes): a node whose
+    second difference stands out of its neighbours' (a smooth column's stays within 1.0 x their
+    median), beyond round-off. CoolProp's n-heptane liquid conductivity at 15 bar changes its slope by
+    16 % within 0.003 K at 287.40 K; its error peaks there at 1.9 x the largest at the cell midpoints."""
+    cells = []
+    for f in values:
+        d2 = np.abs(f[:-2] - 2.0 * f[1:-1] + f[2:])
+        half = KINK_WINDOW // 2
+        local = np.median(np.lib.stride_tricks.sliding_window_view(np.pad(d2, half, mode="edge"), KINK_WINDOW),
+                          axis=1)
+        nodes = np.flatnonzero((d2 > KINK_RATIO * local) & (d2 > 1e-12 * np.abs(f[1:-1]))) + 1
+        cells.extend([nodes - 1, nodes])
+    return np.unique(np.concatenate(cells)) if cells else np.zeros(0, dtype=np.int64)
+
+
+def _lookup_errors(table, columns, T, exact):
+    """{property: largest relative lookup error of ``table`` at the temperatures ``T``} against ``exact``
+    (the columns' values there; ``ln_`` columns hold logarithms, looked up and compared as values)."""
+    worst = {}
+    for c, name in enumerate(columns):
+        if name.startswith("ln_"):
+            got, want, name = interpolate_array(table, c, T, True), np.exp(exact[c]), name[3:]
+        else:
+            got, want = interpolate_array(table, c, T), exact[c]
+        worst[name] = float(np.max(np.abs(got / want - 1.0)))
+    return worst
+
+
 def _tabulate(columns, evaluate, T_lo, T_hi, points, errors, notes) -> UniformTable:
     """A UniformTable of ``evaluate(T) -> [column arrays]`` on [T_lo, T_hi], refined until the midpoint
-    lookup error is below MIDPOINT_ERROR_TARGET; the errors go into ``errors``, a failure into ``notes``."""
+    lookup error is below MIDPOINT_ERROR_TARGET; a failure goes into ``notes``. The errors recorded in
+    ``errors`` are the largest at the cell midpoints and, in the cells beside a kink (_kinked_cells),
+    at KINK_SAMPLES points across each: a kink's error peaks at the kink, not at the midpoint."""
     n = points
     while True:
         T = np.linspace(T_lo, T_hi, n)
         mid = 0.5 * (T[1:] + T[:-1])
         values = np.array(evaluate(np.concatenate([T, mid])))
         table = UniformTable(float(T[0]), float(T[1] - T[0]), np.ascontiguousarray(values[:, :n]))
-        exact = values[:, n:]
-        worst = {}
-        for c, name in enumerate(columns):
-            if name.startswith("ln_"):
-                got, want, name = interpolate_array(table, c, mid, True), np.exp(exact[c]), name[3:]
-            else:
-                got, want = interpolate_array(table, c, mid), exact[c]
-            worst[name] = float(np.max(np.abs(got / want - 1.0)))
+        worst = _lookup_errors(table, columns, mid, values[:, n:])
         if max(worst.values()) <= MIDPOINT_ERROR_TARGET or n >= MAX_REFINEMENT * points:
             break
         n *= 2
@@ -402,5 +432,8 @@ def _tabulate(columns, evaluate, T_lo, T_hi, points, errors, notes) -> UniformTa
     if bad:
         notes.append(f"table {T_lo:.1f}-{T_hi:.1f} K at {n} points still has midpoint errors "
                      + ", ".join(f"{k} {v:.2e}" for k, v in bad.items()))
-    errors.update(worst)
+    cells = _kinked_cells(table.values)
+    across = (T[cells, None] + np.linspace(0.0, 1.0, KINK_SAMPLES + 2)[1:-1] * (T[1] - T[0])).ravel()
+    at_kinks = _lookup_errors(table, columns, across, np.array(evaluate(across))) if across.size else {}
+    errors.update({name: max(e, at_kinks.get(name, 0.0)) for name, e in worst.items()})
     return table

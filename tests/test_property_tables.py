@@ -33,17 +33,9 @@ def tables(fluid, p):
     return pt.build_property_tables(fluid, "air", p)
 
 
-# CoolProp's n-heptane liquid conductivity at 15 bar changes its slope by 16 % within 0.003 K at
-# 287.40 K, and its curvature relaxes over the next 0.1 K: narrower than a table cell (0.63 K), so no
-# sampling of the cell sees it. The linear table's error there peaks at 5.3e-6 where the cell midpoints
-# read 2.7e-6 (hypothesis found it). So the recorded error is held to 1.5 x only above this floor, which
-# stays 100 x below the 1e-3 requirement.
-UNSAMPLED_KINK_FLOOR = 1e-5
-
-
 def within_bound(got, want, recorded):
     error = abs(got / want - 1.0)
-    return error <= 1e-3 and error <= max(1.5 * recorded, UNSAMPLED_KINK_FLOOR), error
+    return error <= 1e-3 and error <= max(1.5 * recorded, 1e-8), error
 
 
 def at_fraction(table, u):
@@ -55,7 +47,9 @@ def at_fraction(table, u):
 
 @settings(max_examples=60, deadline=None)
 @given(fluid=st.sampled_from(F.available_fluids()), p=st.sampled_from(PRESSURES), u=st.floats(0.0, 1.0))
-@example(fluid="n-heptane", p=15 * BAR, u=0.3310829832309388)      # the conductivity's kink (above)
+# CoolProp's n-heptane liquid conductivity at 15 bar has a kink at 287.40 K, inside a cell: its error
+# there is 1.9 x the largest at the cell midpoints, so the tables measure it across that cell too
+@example(fluid="n-heptane", p=15 * BAR, u=0.3310829832309388)
 def test_liquid_and_saturation_tables_match_coolprop(fluid, p, u):
     tb = tables(fluid, p)
     card, err = tb.fluid, tb.interpolation_error
@@ -314,3 +308,12 @@ def test_an_unreadable_cache_entry_is_rebuilt(monkeypatch, tmp_path):
     tables = pt.build_property_tables("water", "air", 2 * BAR)
     assert not tables.from_cache and tables.liquid.values.shape[1] >= pt.TABLE_POINTS
     pt.build_property_tables.cache_clear()
+
+
+def test_kinked_cells_are_the_two_beside_a_slope_change_and_none_in_a_smooth_column():
+    T = np.linspace(280.0, 300.0, 201)               # nodes 0.1 K apart; the kink at 290.03 K, in cell 100
+    smooth = 1.0 + 1e-3 * (T - 280.0) ** 2
+    kinked = 0.15 - 6e-5 * (T - 280.0) + 1e-5 * np.maximum(T - 290.03, 0.0)
+    assert pt._kinked_cells(np.array([smooth])).size == 0
+    assert set(pt._kinked_cells(np.array([kinked]))) <= {99, 100, 101}
+    assert 100 in set(pt._kinked_cells(np.array([smooth, kinked])))
