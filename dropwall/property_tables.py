@@ -225,7 +225,8 @@ class PropertyTables:
     """The tables of one (fluid, gas, pressure); see the module docstring for columns and ranges.
 
     fluid, gas: the cards; pressure_Pa: the case pressure; T_sat_K: boiling point at it;
-    interpolation_error: column -> largest relative lookup error found at the cell midpoints and across the cells beside a kink;
+    interpolation_error: column -> largest relative lookup error found at the cell midpoints and across
+    the cells beside a kink;
     notes: the warnings issued while building; build_time_s: wall time of the build; from_cache: this
     copy was read from the disk cache (table_cache.py) rather than built.
     """
@@ -397,7 +398,7 @@ def _kinked_cells(values):
                           axis=1)
         nodes = np.flatnonzero((d2 > KINK_RATIO * local) & (d2 > 1e-12 * np.abs(f[1:-1]))) + 1
         cells.extend([nodes - 1, nodes])
-    return np.unique(np.concatenate(cells)) if cells else np.zeros(0, dtype=np.int64)
+    return np.unique(np.concatenate(cells))
 
 
 def _lookup_errors(table, columns, T, exact):

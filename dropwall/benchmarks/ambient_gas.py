@@ -30,9 +30,9 @@ def one_run(dim, per_diameter, end_time, gas, threads):
                             f"physics.ambient_gas={'true' if gas else 'false'}", *BOX])
     with tempfile.TemporaryDirectory() as out:
         s = run_case(case, out, progress=False)
-    return {"time_integration": case.numerics.time_integration, "particles": s["particles"], "gas_particles": s["gas_particles"], "steps": s["steps"],
-            "wall_time_s": s["wall_time_s"], "particle_steps_per_s": s["particle_steps_per_s"],
-            "beta_max": s["beta_max"], "status": s["status"]}
+    return {"time_integration": case.numerics.time_integration, "particles": s["particles"],
+            "gas_particles": s["gas_particles"], "steps": s["steps"], "wall_time_s": s["wall_time_s"],
+            "particle_steps_per_s": s["particle_steps_per_s"], "beta_max": s["beta_max"], "status": s["status"]}
 
 
 def run(threads=(2,), quick=False):

@@ -1,5 +1,5 @@
 """Whole runs against the simplest loop: the default case as ``dropwall run chandra-24C`` has it (3-D,
-20 per D0, release to 10 ms after contact, its outputs and checkpoints), once per time-integration
+20 per D0, release to 8 ms after contact, its outputs and checkpoints), once per time-integration
 scheme, each in a process of its own; beside them, in the same benchmark run, the bare pair loop
 (pair_loop.py: binning, density summation, Tait pressure, pressure force) on a block of the same
 number of particles with the same threads.
